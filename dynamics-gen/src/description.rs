@@ -150,7 +150,7 @@ impl Angle {
     pub fn quarter_turns(self) -> Option<i64> {
         match self {
             Angle::PiFraction { num, den } if den == 1 || den == 2 => Some(num * 2 / den),
-            Angle::Radians(r) if r == 0.0 => Some(0),
+            Angle::Radians(0.0) => Some(0),
             _ => None,
         }
     }

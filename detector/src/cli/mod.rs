@@ -1,0 +1,35 @@
+//! Command-line parsing and the subcommands.
+
+mod eval;
+mod paper;
+mod run;
+
+use clap::{Parser, Subcommand};
+
+/// Sensorless collision detection on a serial arm: energy residual, momentum residual and a
+/// reduced-order velocity observer (Gravina & Nunziante, 2023).
+#[derive(Debug, Parser)]
+#[command(name = "detector", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Evaluate M, C, g, T, U, p and β of one state and print them as JSON.
+    Eval(eval::EvalArgs),
+    /// Simulate one scenario and write its time series, summary and plots.
+    Run(run::RunArgs),
+    /// Run every experiment of the paper and write a report comparing with its results.
+    Paper(paper::PaperArgs),
+}
+
+/// Runs the chosen subcommand.
+pub fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Eval(args) => eval::run(args),
+        Command::Run(args) => run::run(args),
+        Command::Paper(args) => paper::run(args),
+    }
+}
