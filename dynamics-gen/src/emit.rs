@@ -1,0 +1,368 @@
+//! Emission: straight-line programs → Rust source, through `quote`, `syn` and `prettyplease`.
+//!
+//! Each `expand_*` function returns a `TokenStream`; [`model_source`] parses the whole file
+//! with `syn::parse2` (so a bug in the emitter fails generation instead of the user's build)
+//! and prints it with `prettyplease`, after a `// @generated` header with the operation
+//! counts. The bytes depend only on the description: every order is a `BTreeMap`'s or a
+//! node index's.
+//!
+//! In a function body, sines and cosines come first (`let (s2, c2) = sin_cos(q[1]);`), then
+//! the velocities, then every value used more than once as `let tK = …;` in dependency order;
+//! a value used once is written inline where it is used. Parentheses follow the evaluation
+//! order exactly (floating-point addition is not associative).
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+use crate::lower::{Function, Input, Node, NodeId, OpCount, Outputs, Value};
+use crate::symbolic::{AngleKind, Symbols};
+
+/// Everything the emitter needs to know about one model.
+pub struct ModelSpec<'a> {
+    /// The robot's name (`elbow3r`).
+    pub name: &'a str,
+    /// The Rust type (`Elbow3R`).
+    pub type_name: &'a str,
+    /// What the header names as the source (`robots/elbow3r.toml`).
+    pub source_label: &'a str,
+    /// Number of joints.
+    pub dof: usize,
+    /// `revolute`/`prismatic` for each joint.
+    pub joint_kinds: Vec<&'static str>,
+    /// The symbols of the programs.
+    pub symbols: &'a Symbols,
+    /// The lowered functions, in [`FunctionKind::ALL`] order.
+    pub functions: &'a [Function],
+}
+
+/// Binding precedence of an emitted expression.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Prec {
+    Sum,
+    Product,
+    Atom,
+}
+
+struct Body<'a> {
+    function: &'a Function,
+    names: BTreeMap<NodeId, TokenStream>,
+}
+
+impl Body<'_> {
+    fn expr(&self, id: NodeId) -> (TokenStream, Prec) {
+        if let Some(name) = self.names.get(&id) {
+            return (name.clone(), Prec::Atom);
+        }
+        self.definition(id)
+    }
+
+    fn operand(&self, id: NodeId, min: Prec) -> TokenStream {
+        let (tokens, prec) = self.expr(id);
+        if prec < min { quote!((#tokens)) } else { tokens }
+    }
+
+    fn definition(&self, id: NodeId) -> (TokenStream, Prec) {
+        match self.function.dag.node(id) {
+            Node::Const(bits) => {
+                let lit = Literal::f64_unsuffixed(f64::from_bits(bits));
+                (quote!(#lit), Prec::Atom)
+            }
+            Node::Input(_) | Node::Trig { .. } => {
+                unreachable!("inputs and sines/cosines are always named")
+            }
+            Node::Add(a, b) => {
+                let (a, b) = (self.operand(a, Prec::Sum), self.operand(b, Prec::Product));
+                (quote!(#a + #b), Prec::Sum)
+            }
+            Node::Sub(a, b) => {
+                let (a, b) = (self.operand(a, Prec::Sum), self.operand(b, Prec::Product));
+                (quote!(#a - #b), Prec::Sum)
+            }
+            Node::Mul(a, b) => {
+                let (a, b) = (self.operand(a, Prec::Product), self.operand(b, Prec::Atom));
+                (quote!(#a * #b), Prec::Product)
+            }
+        }
+    }
+
+    fn value(&self, v: Value) -> TokenStream {
+        if v.neg {
+            let inner = self.operand(v.node, Prec::Atom);
+            quote!(-#inner)
+        } else {
+            self.expr(v.node).0
+        }
+    }
+}
+
+/// The body and signature of one trait method.
+pub fn expand_function(function: &Function, symbols: &Symbols, dof: usize, op_count: OpCount) -> TokenStream {
+    let live = function.live();
+    let mut uses: BTreeMap<NodeId, usize> = BTreeMap::new();
+    for &id in &live {
+        if let Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) = function.dag.node(id) {
+            *uses.entry(a).or_default() += 1;
+            *uses.entry(b).or_default() += 1;
+        }
+    }
+    for v in function.outputs.values() {
+        *uses.entry(v.node).or_default() += 1;
+    }
+
+    let mut body = Body {
+        function,
+        names: BTreeMap::new(),
+    };
+    let mut statements = Vec::new();
+    let mut uses_q = false;
+    let mut uses_qd = false;
+
+    // Sines and cosines: one call per joint angle, in angle order.
+    let mut trig: BTreeMap<usize, [Option<NodeId>; 2]> = BTreeMap::new();
+    for &id in &live {
+        if let Node::Trig { angle, cos } = function.dag.node(id) {
+            trig.entry(angle).or_default()[usize::from(cos)] = Some(id);
+        }
+    }
+    for (&angle, ids) in &trig {
+        uses_q = true;
+        let info = symbols.angle(angle);
+        let AngleKind::Joint { joint, offset } = info.kind else {
+            unreachable!("trig nodes are joint angles")
+        };
+        let index = Literal::usize_unsuffixed(joint);
+        let argument = if offset == 0.0 {
+            quote!(q[#index])
+        } else {
+            let lit = Literal::f64_unsuffixed(offset.abs());
+            if offset > 0.0 { quote!(q[#index] + #lit) } else { quote!(q[#index] - #lit) }
+        };
+        let bind = |slot: Option<NodeId>, name: &str, body: &mut Body| match slot {
+            Some(id) => {
+                let ident = format_ident!("{}", name);
+                body.names.insert(id, quote!(#ident));
+                quote!(#ident)
+            }
+            None => quote!(_),
+        };
+        let s = bind(ids[0], &format!("s{}", info.label), &mut body);
+        let c = bind(ids[1], &format!("c{}", info.label), &mut body);
+        statements.push(quote!(let (#s, #c) = ::dynamics::trig::sin_cos(#argument);));
+    }
+    // Inputs used directly.
+    let mut inputs: BTreeMap<Input, NodeId> = BTreeMap::new();
+    for &id in &live {
+        if let Node::Input(input) = function.dag.node(id) {
+            inputs.insert(input, id);
+        }
+    }
+    for (input, id) in inputs {
+        let (ident, source) = match input {
+            Input::Q(i) => {
+                uses_q = true;
+                let index = Literal::usize_unsuffixed(i);
+                (format_ident!("q{}", i + 1), quote!(q[#index]))
+            }
+            Input::Qd(i) => {
+                uses_qd = true;
+                let index = Literal::usize_unsuffixed(i);
+                (format_ident!("qd{}", i + 1), quote!(qd[#index]))
+            }
+        };
+        statements.push(quote!(let #ident = #source;));
+        body.names.insert(id, quote!(#ident));
+    }
+    // Shared values.
+    let mut temp = 0usize;
+    for &id in &live {
+        let node = function.dag.node(id);
+        let shared = uses.get(&id).copied().unwrap_or(0) > 1;
+        if !shared || matches!(node, Node::Const(_) | Node::Input(_) | Node::Trig { .. }) {
+            continue;
+        }
+        let ident = match function.labels.get(&id) {
+            Some(label) => format_ident!("{}", label),
+            None => {
+                temp += 1;
+                format_ident!("t{}", temp)
+            }
+        };
+        let (definition, _) = body.definition(id);
+        statements.push(quote!(let #ident = #definition;));
+        body.names.insert(id, quote!(#ident));
+    }
+
+    let n = Literal::usize_unsuffixed(dof);
+    let matrix = |m: &Vec<Vec<Value>>| {
+        let rows = m.iter().map(|row| {
+            let entries = row.iter().map(|&v| body.value(v));
+            quote!([#(#entries),*])
+        });
+        quote!([#(#rows),*])
+    };
+    let vector = |v: &Vec<Value>| {
+        let entries = v.iter().map(|&x| body.value(x));
+        quote!([#(#entries),*])
+    };
+    let (result, ret) = match &function.outputs {
+        Outputs::Matrix(m) => (matrix(m), quote!([[f64; #n]; #n])),
+        Outputs::Vector(v) => (vector(v), quote!([f64; #n])),
+        Outputs::Scalar(s) => (body.value(*s), quote!(f64)),
+        Outputs::Mcgt { m, c, g, t } => {
+            let (m, c, g, t) = (matrix(m), matrix(c), vector(g), body.value(*t));
+            (
+                quote!(::dynamics::Mcgt { m: #m, c: #c, g: #g, t: #t }),
+                quote!(::dynamics::Mcgt<#n>),
+            )
+        }
+    };
+    let name = format_ident!("{}", function.kind.name());
+    let q = if uses_q { format_ident!("q") } else { format_ident!("_q") };
+    let qd = if uses_qd { format_ident!("qd") } else { format_ident!("_qd") };
+    let params = if function.kind.takes_velocity() {
+        quote!(&self, #q: &[f64; #n], #qd: &[f64; #n])
+    } else {
+        quote!(&self, #q: &[f64; #n])
+    };
+    let doc = format!(" {op_count}.");
+    quote! {
+        #[doc = #doc]
+        #[inline]
+        fn #name(#params) -> #ret {
+            #(#statements)*
+            #result
+        }
+    }
+}
+
+/// The model's struct and its `DynamicsModel` impl.
+pub fn expand_model(spec: &ModelSpec) -> TokenStream {
+    let ident = format_ident!("{}", spec.type_name);
+    let n = Literal::usize_unsuffixed(spec.dof);
+    let name = spec.name;
+    let doc = format!(
+        " Closed-form dynamics of the `{}` arm ({} joints: {}), generated by `dynamics-gen` from `{}`.",
+        spec.name,
+        spec.dof,
+        spec.joint_kinds.join(", "),
+        spec.source_label
+    );
+    let methods = spec
+        .functions
+        .iter()
+        .map(|f| expand_function(f, spec.symbols, spec.dof, f.op_count(spec.symbols)));
+    quote! {
+        #[doc = #doc]
+        #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+        pub struct #ident;
+
+        impl #ident {
+            /// The robot's name: its description file's stem.
+            pub const NAME: &'static str = #name;
+            /// Number of joints.
+            pub const DOF: usize = #n;
+        }
+
+        impl ::dynamics::DynamicsModel<#n> for #ident {
+            #(#methods)*
+        }
+    }
+}
+
+/// The `// @generated` header: source, joints and op counts of every function.
+pub fn header(spec: &ModelSpec) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "// @generated by dynamics-gen from {} — do not edit",
+        spec.source_label
+    );
+    let _ = writeln!(out, "//");
+    let _ = writeln!(
+        out,
+        "// {}: {} joints ({}).",
+        spec.type_name,
+        spec.dof,
+        spec.joint_kinds.join(", ")
+    );
+    let _ = writeln!(out, "// Operation counts per function:");
+    for f in spec.functions {
+        let count = f.op_count(spec.symbols);
+        let _ = writeln!(
+            out,
+            "//   {:<17} {:>4} adds {:>4} muls {:>2} sin_cos",
+            f.kind.name(),
+            count.adds,
+            count.muls,
+            count.sin_cos
+        );
+    }
+    out
+}
+
+/// The complete source file of one model.
+pub fn model_source(spec: &ModelSpec) -> Result<String, syn::Error> {
+    let file: syn::File = syn::parse2(expand_model(spec))?;
+    Ok(format!("{}\n{}", header(spec), prettyplease::unparse(&file)))
+}
+
+/// One entry of the registry of built-in models.
+pub struct RegistryEntry<'a> {
+    /// The robot's name (`elbow3r`), also the module and file stem.
+    pub name: &'a str,
+    /// The Rust type (`Elbow3R`).
+    pub type_name: &'a str,
+    /// Number of joints.
+    pub dof: usize,
+}
+
+/// The registry: one module per model including `OUT_DIR/{name}.rs`, the list of names, and
+/// `visit_generated`, which calls a [`dynamics::generated::ModelVisitor`]-style visitor with the
+/// model of a given name.
+pub fn expand_registry(entries: &[RegistryEntry]) -> TokenStream {
+    let modules = entries.iter().map(|e| {
+        let module = format_ident!("{}", e.name);
+        let ty = format_ident!("{}", e.type_name);
+        let file = format!("/{}.rs", e.name);
+        let doc = format!(" The generated model of `{}`.", e.name);
+        quote! {
+            #[doc = #doc]
+            pub mod #module {
+                include!(concat!(env!("OUT_DIR"), #file));
+            }
+            pub use #module::#ty;
+        }
+    });
+    let names = entries.iter().map(|e| e.name);
+    let arms = entries.iter().map(|e| {
+        let name = e.name;
+        let ty = format_ident!("{}", e.type_name);
+        quote!(#name => Some(visitor.visit(&#ty)),)
+    });
+    quote! {
+        #(#modules)*
+
+        /// The names of the built-in generated models, sorted.
+        pub const GENERATED_MODELS: &[&str] = &[#(#names),*];
+
+        /// Calls `visitor` with the built-in generated model named `name` (`None` when there
+        /// is none; [`GENERATED_MODELS`] lists them).
+        pub fn visit_generated<V: ModelVisitor>(name: &str, visitor: V) -> Option<V::Output> {
+            match name {
+                #(#arms)*
+                _ => None,
+            }
+        }
+    }
+}
+
+/// The registry's source file.
+pub fn registry_source(entries: &[RegistryEntry]) -> Result<String, syn::Error> {
+    let file: syn::File = syn::parse2(expand_registry(entries))?;
+    let mut out = String::from("// @generated by dynamics-gen: the built-in generated models — do not edit\n\n");
+    out.push_str(&prettyplease::unparse(&file));
+    Ok(out)
+}

@@ -1,0 +1,50 @@
+//! The closed-form models generated at build time, one per `robots/*.toml`.
+//!
+//! `build.rs` runs [`dynamics_gen::generate`] on every description and writes
+//! `OUT_DIR/{name}.rs` plus `OUT_DIR/models.rs`, the registry included here: a module per
+//! model (`elbow3r` with [`Elbow3R`]), [`GENERATED_MODELS`] and [`visit_generated`], which
+//! hands the model of a given name to a [`ModelVisitor`]. To read the generated source, build
+//! with `SYMDYN_GENERATED_DIR=some/folder` (see the README, "Generated models").
+
+use crate::DynamicsModel;
+
+/// Something to do with a generated model whose joint count is only known at compile time
+/// of each model: [`visit_generated`] calls [`ModelVisitor::visit`] with the model it found.
+pub trait ModelVisitor {
+    /// What the visit returns.
+    type Output;
+    /// Called with the model.
+    fn visit<const N: usize, M: DynamicsModel<N>>(self, model: &M) -> Self::Output;
+}
+
+/// There is no built-in generated model of that name.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "no generated model is built in for robot {name:?}; built-in generated models: {}; use `--model newton-euler` for any description file",
+    GENERATED_MODELS.join(", ")
+)]
+pub struct UnknownModel {
+    /// The name asked for.
+    pub name: String,
+}
+
+/// [`visit_generated`], with an error naming the built-in models when `name` is not one.
+pub fn with_generated<V: ModelVisitor>(name: &str, visitor: V) -> Result<V::Output, UnknownModel> {
+    visit_generated(name, visitor).ok_or_else(|| UnknownModel {
+        name: name.to_owned(),
+    })
+}
+
+#[allow(
+    clippy::all,
+    clippy::pedantic,
+    missing_docs,
+    unused_parens,
+    reason = "generated"
+)]
+mod models {
+    use super::ModelVisitor;
+    include!(concat!(env!("OUT_DIR"), "/models.rs"));
+}
+
+pub use models::*;
