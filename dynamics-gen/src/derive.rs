@@ -263,11 +263,9 @@ pub fn derive(robot: &RobotDescription) -> Result<Derived, DeriveError> {
             }
         }
     }
-    for a in 0..n {
-        for b in 0..a {
-            M[a][b] = M[b][a].clone();
-        }
-    }
+    let M: Vec<Vec<Poly>> = (0..n)
+        .map(|a| (0..n).map(|b| M[a.min(b)][a.max(b)].clone()).collect())
+        .collect();
     let U = U.reduce(&sy);
     let g: Vec<Poly> = (0..n).map(|j| U.d_dq(j, &sy)).collect();
 

@@ -127,6 +127,7 @@ pub fn expand_function(function: &Function, symbols: &Symbols, dof: usize, op_co
             trig.entry(angle).or_default()[usize::from(cos)] = Some(id);
         }
     }
+    let mut calls = Vec::new();
     for (&angle, ids) in &trig {
         uses_q = true;
         let info = symbols.angle(angle);
@@ -140,7 +141,7 @@ pub fn expand_function(function: &Function, symbols: &Symbols, dof: usize, op_co
             let lit = Literal::f64_unsuffixed(offset.abs());
             if offset > 0.0 { quote!(q[#index] + #lit) } else { quote!(q[#index] - #lit) }
         };
-        let bind = |slot: Option<NodeId>, name: &str, body: &mut Body| match slot {
+        let mut bind = |slot: Option<NodeId>, name: String| match slot {
             Some(id) => {
                 let ident = format_ident!("{}", name);
                 body.names.insert(id, quote!(#ident));
@@ -148,9 +149,19 @@ pub fn expand_function(function: &Function, symbols: &Symbols, dof: usize, op_co
             }
             None => quote!(_),
         };
-        let s = bind(ids[0], &format!("s{}", info.label), &mut body);
-        let c = bind(ids[1], &format!("c{}", info.label), &mut body);
-        statements.push(quote!(let (#s, #c) = ::dynamics::trig::sin_cos(#argument);));
+        let s = bind(ids[0], format!("s{}", info.label));
+        let c = bind(ids[1], format!("c{}", info.label));
+        calls.push((argument, s, c));
+    }
+    // Two angles at a time share the lanes of one `sin_cos2`.
+    for pair in calls.chunks(2) {
+        statements.push(match pair {
+            [(a, sa, ca), (b, sb, cb)] => {
+                quote!(let ([#sa, #sb], [#ca, #cb]) = ::dynamics::trig::sin_cos2([#a, #b]);)
+            }
+            [(a, s, c)] => quote!(let (#s, #c) = ::dynamics::trig::sin_cos(#a);),
+            _ => unreachable!("chunks of two"),
+        });
     }
     // Inputs used directly.
     let mut inputs: BTreeMap<Input, NodeId> = BTreeMap::new();

@@ -122,8 +122,8 @@ impl Dag {
     pub fn add(&mut self, x: Value, y: Value) -> Value {
         match (self.value(x), self.value(y)) {
             (Some(a), Some(b)) => return self.constant(a + b),
-            (Some(a), None) if a == 0.0 => return y,
-            (None, Some(b)) if b == 0.0 => return x,
+            (Some(0.0), None) => return y,
+            (None, Some(0.0)) => return x,
             _ => {}
         }
         match (x.neg, y.neg) {
@@ -531,14 +531,14 @@ impl Forms {
     fn kinetic_from_mass(&self) -> Rc<Factored> {
         let mut total = Factored::constant(0.0);
         for i in 0..self.n {
-            let mut inner = Factored::mul(
-                Factored::mul(Factored::constant(0.5), self.M[i][i].clone()),
+            let mut inner = Factored::product(
+                Factored::product(Factored::constant(0.5), self.M[i][i].clone()),
                 self.qd(i),
             );
             for j in i + 1..self.n {
-                inner = Factored::add(inner, Factored::mul(self.M[i][j].clone(), self.qd(j)));
+                inner = Factored::sum(inner, Factored::product(self.M[i][j].clone(), self.qd(j)));
             }
-            total = Factored::add(total, Factored::mul(self.qd(i), inner));
+            total = Factored::sum(total, Factored::product(self.qd(i), inner));
         }
         total
     }
@@ -548,7 +548,7 @@ impl Forms {
         (0..self.n)
             .map(|i| {
                 (0..self.n).fold(Factored::constant(0.0), |acc, j| {
-                    Factored::add(acc, Factored::mul(self.M[i][j].clone(), self.qd(j)))
+                    Factored::sum(acc, Factored::product(self.M[i][j].clone(), self.qd(j)))
                 })
             })
             .collect()
@@ -559,8 +559,8 @@ impl Forms {
         (0..self.n)
             .map(|j| {
                 (0..self.n).fold(self.g[j].clone(), |acc, i| {
-                    let term = Factored::mul(self.C[i][j].clone(), self.qd(i));
-                    Factored::add(acc, Factored::mul(Factored::constant(-1.0), term))
+                    let term = Factored::product(self.C[i][j].clone(), self.qd(i));
+                    Factored::sum(acc, Factored::product(Factored::constant(-1.0), term))
                 })
             })
             .collect()

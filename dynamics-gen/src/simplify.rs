@@ -54,52 +54,54 @@ impl Simplifier {
     /// to the symbols of `derived`.
     pub fn new(robot: &RobotDescription, derived: &Derived) -> Simplifier {
         let mut symbols = derived.symbols.clone();
-        let joint_angle = |symbols: &Symbols, joint: usize| {
+        let joint_angle = |joint: usize| {
             symbols
                 .angles()
                 .iter()
                 .position(|a| matches!(a.kind, AngleKind::Joint { joint: j, .. } if j == joint))
         };
-        let mut runs: Vec<Run> = Vec::new();
-        let mut current: Option<(AngleId, Vec<(AngleId, i8)>, String, Run)> = None;
-        for k in 0..robot.dof() {
-            let revolute = robot.joints[k].kind == JointKind::Revolute;
-            let parallel_sign = if k > 0 && revolute && robot.joints[k - 1].kind == JointKind::Revolute {
-                match robot.joints[k - 1].alpha.quarter_turns().map(|q| q.rem_euclid(4)) {
-                    Some(0) => Some(1),
-                    Some(2) => Some(-1),
-                    _ => None,
-                }
-            } else {
-                None
+        // Runs of revolute joints, each joint with its sign in the cumulative angle: joint k
+        // continues the run of joint k − 1 when the twist between their axes, α_{k−1}, is 0
+        // (sign kept) or π (sign flipped).
+        let mut chains: Vec<Vec<(AngleId, i8)>> = Vec::new();
+        for (k, joint) in robot.joints.iter().enumerate() {
+            let Some(angle) = joint_angle(k).filter(|_| joint.kind == JointKind::Revolute) else {
+                chains.push(Vec::new());
+                continue;
             };
-            match (parallel_sign, current.take()) {
-                (Some(eps), Some((prev, mut terms, label, mut run))) => {
-                    let angle = joint_angle(&symbols, k).expect("revolute joints have angles");
-                    let sign = terms.last().map_or(1, |&(_, s)| s) * eps;
-                    terms.push((angle, sign));
-                    let label = format!("{label}{}", k + 1);
-                    let sum = symbols.add_angle(AngleKind::Sum { terms: terms.clone() }, &label);
-                    run.steps.push((angle, sum));
-                    current = Some((prev, terms, label, run));
-                }
-                (_, finished) => {
-                    if let Some((_, _, _, run)) = finished {
-                        if !run.steps.is_empty() {
-                            runs.push(run);
-                        }
-                    }
-                    if revolute {
-                        let angle = joint_angle(&symbols, k).expect("revolute joints have angles");
-                        current = Some((angle, vec![(angle, 1)], (k + 1).to_string(), Run { steps: vec![] }));
+            let flip = match k.checked_sub(1).map(|p| &robot.joints[p]) {
+                Some(prev) if prev.kind == JointKind::Revolute => {
+                    match prev.alpha.quarter_turns().map(|q| q.rem_euclid(4)) {
+                        Some(0) => Some(1),
+                        Some(2) => Some(-1),
+                        _ => None,
                     }
                 }
+                _ => None,
+            };
+            match (flip, chains.last_mut()) {
+                (Some(flip), Some(chain)) if !chain.is_empty() => {
+                    let sign = chain.last().map_or(1, |&(_, s)| s) * flip;
+                    chain.push((angle, sign));
+                }
+                _ => chains.push(vec![(angle, 1)]),
             }
         }
-        if let Some((_, _, _, run)) = current {
-            if !run.steps.is_empty() {
-                runs.push(run);
+        let mut runs: Vec<Run> = Vec::new();
+        for chain in chains.iter().filter(|c| c.len() > 1) {
+            let mut steps = Vec::new();
+            let mut label = symbols.angle(chain[0].0).label.clone();
+            for end in 2..=chain.len() {
+                label.push_str(&symbols.angle(chain[end - 1].0).label);
+                let sum = symbols.add_angle(
+                    AngleKind::Sum {
+                        terms: chain[..end].to_vec(),
+                    },
+                    &label,
+                );
+                steps.push((chain[end - 1].0, sum));
             }
+            runs.push(Run { steps });
         }
         // Every combination of relative/cumulative runs (at most 16; beyond, all or none).
         let combos: Vec<Vec<bool>> = if runs.len() <= 4 {
@@ -244,7 +246,7 @@ pub enum Factored {
 
 impl Factored {
     /// `a + b`, folding zeros and constants.
-    pub fn add(a: Rc<Factored>, b: Rc<Factored>) -> Rc<Factored> {
+    pub fn sum(a: Rc<Factored>, b: Rc<Factored>) -> Rc<Factored> {
         match (&*a, &*b) {
             (Factored::Const(x), _) if *x == 0.0 => b,
             (_, Factored::Const(y)) if *y == 0.0 => a,
@@ -254,7 +256,7 @@ impl Factored {
     }
 
     /// `a · b`, folding zeros, ones and constants.
-    pub fn mul(a: Rc<Factored>, b: Rc<Factored>) -> Rc<Factored> {
+    pub fn product(a: Rc<Factored>, b: Rc<Factored>) -> Rc<Factored> {
         match (&*a, &*b) {
             (Factored::Const(x), _) | (_, Factored::Const(x)) if *x == 0.0 => {
                 Rc::new(Factored::Const(0.0))
@@ -307,7 +309,7 @@ pub fn factor_with(p: &NumPoly, prefer: &dyn Fn(Var) -> bool) -> Rc<Factored> {
         let first = p.values().next().map_or(1.0, |c| c.abs());
         if first != 1.0 && p.values().all(|c| c.abs() == first) {
             let unit: NumPoly = p.iter().map(|(m, c)| (m.clone(), c / first)).collect();
-            return Factored::mul(Factored::constant(first), factor_with(&unit, prefer));
+            return Factored::product(Factored::constant(first), factor_with(&unit, prefer));
         }
     }
     let mut counts: BTreeMap<Var, usize> = BTreeMap::new();
@@ -332,8 +334,8 @@ pub fn factor_with(p: &NumPoly, prefer: &dyn Fn(Var) -> bool) -> Rc<Factored> {
             rest.insert(m.clone(), c);
         }
     }
-    Factored::add(
-        Factored::mul(Factored::var(x), factor_with(&with_x, prefer)),
+    Factored::sum(
+        Factored::product(Factored::var(x), factor_with(&with_x, prefer)),
         factor_with(&rest, prefer),
     )
 }

@@ -13,98 +13,105 @@
 /// Below this magnitude the Cody–Waite reduction is exact enough; above, `std` reduces.
 const MEDIUM_LIMIT: f64 = 1647099.0;
 
-const TO_INT: f64 = 6755399441055744.0; // 1.5·2⁵², rounds to an integer when added
-const INV_PIO2: f64 = 6.36619772367581382433e-01;
-const PIO2_1: f64 = 1.57079632673412561417e+00; // first 33 bits of π/2
-const PIO2_1T: f64 = 6.07710050650619224932e-11; // π/2 − PIO2_1
-const PIO2_2: f64 = 6.07710050630396597660e-11; // next 33 bits
-const PIO2_2T: f64 = 2.02226624879595063154e-21; // π/2 − (PIO2_1 + PIO2_2)
-const PIO2_3: f64 = 2.02226624871116645580e-21; // next 33 bits
-const PIO2_3T: f64 = 8.47842766036889956997e-32; // π/2 − (PIO2_1 + PIO2_2 + PIO2_3)
+// fdlibm's constants, bit for bit.
+const TO_INT: f64 = 6755399441055744.0; // 1.5·2⁵²: adding it rounds to an integer
+const INV_PIO2: f64 = f64::from_bits(0x3FE45F30_6DC9C883);
+const PIO2_1: f64 = f64::from_bits(0x3FF921FB_54400000); // first 33 bits of π/2
+const PIO2_1T: f64 = f64::from_bits(0x3DD0B461_1A626331); // π/2 − PIO2_1
+const PIO2_2: f64 = f64::from_bits(0x3DD0B461_1A600000); // next 33 bits
+const PIO2_2T: f64 = f64::from_bits(0x3BA3198A_2E037073); // π/2 − (PIO2_1 + PIO2_2)
+const PIO2_3: f64 = f64::from_bits(0x3BA3198A_2E000000); // next 33 bits
+const PIO2_3T: f64 = f64::from_bits(0x397B839A_252049C1); // π/2 − (PIO2_1 + PIO2_2 + PIO2_3)
 
-const S1: f64 = -1.66666666666666324348e-01;
-const S2: f64 = 8.33333333332248946124e-03;
-const S3: f64 = -1.98412698298579493134e-04;
-const S4: f64 = 2.75573137070700676789e-06;
-const S5: f64 = -2.50507602534068634195e-08;
-const S6: f64 = 1.58969099521155010221e-10;
+const S1: f64 = f64::from_bits(0xBFC55555_55555549);
+const S2: f64 = f64::from_bits(0x3F811111_1110F8A6);
+const S3: f64 = f64::from_bits(0xBF2A01A0_19C161D5);
+const S4: f64 = f64::from_bits(0x3EC71DE3_57B1FE7D);
+const S5: f64 = f64::from_bits(0xBE5AE5E6_8A2B9CEB);
+const S6: f64 = f64::from_bits(0x3DE5D93A_5ACFD57C);
 
-const C1: f64 = 4.16666666666666019037e-02;
-const C2: f64 = -1.38888888888741095749e-03;
-const C3: f64 = 2.48015872894767294178e-05;
-const C4: f64 = -2.75573143513906633035e-07;
-const C5: f64 = 2.08757232129817482790e-09;
-const C6: f64 = -1.13596475577881948265e-11;
+const C1: f64 = f64::from_bits(0x3FA55555_5555554C);
+const C2: f64 = f64::from_bits(0xBF56C16C_16C15177);
+const C3: f64 = f64::from_bits(0x3EFA01A0_19CB1590);
+const C4: f64 = f64::from_bits(0xBE927E4F_809C52AD);
+const C5: f64 = f64::from_bits(0x3E21EE9E_BDB4B1C4);
+const C6: f64 = f64::from_bits(0xBDA8FAE9_BE8838D4);
 
 /// `(sin x, cos x)` of `x` [rad], within 1 ulp.
-#[inline]
+#[inline(always)]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    if !(x.abs() < MEDIUM_LIMIT) {
-        return x.sin_cos();
-    }
-    let (n, r, tail) = reduce(x);
-    let s = kernel_sin(r, tail);
-    let c = kernel_cos(r, tail);
-    // Quadrant n mod 4: (s, c), (c, −s), (−s, −c), (−c, s).
-    let swap = (n as u64 & 1).wrapping_neg();
-    let (sb, cb) = (s.to_bits(), c.to_bits());
-    let sin_bits = (sb & !swap) | (cb & swap);
-    let cos_bits = (cb & !swap) | (sb & swap);
-    let sin_sign = ((n as u64 >> 1) & 1) << 63;
-    let cos_sign = ((n.wrapping_add(1) as u64 >> 1) & 1) << 63;
-    (
-        f64::from_bits(sin_bits ^ sin_sign),
-        f64::from_bits(cos_bits ^ cos_sign),
-    )
+    let ([s], [c]) = sin_cos_lanes([x]);
+    (s, c)
 }
 
-/// x = n·π/2 + (r + tail), |r + tail| ≤ π/4 (fdlibm's medium-size case).
+/// `([sin a, sin b], [cos a, cos b])` of `[a, b]` [rad], within 1 ulp: the two angles go
+/// through the same operations side by side, which the compiler packs into SIMD lanes.
 #[inline(always)]
-fn reduce(x: f64) -> (i64, f64, f64) {
+pub fn sin_cos2(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
+    sin_cos_lanes(x)
+}
+
+#[inline(always)]
+fn sin_cos_lanes<const L: usize>(x: [f64; L]) -> ([f64; L], [f64; L]) {
+    if !x.iter().all(|x| x.abs() < MEDIUM_LIMIT) {
+        return (x.map(f64::sin), x.map(f64::cos));
+    }
+    let lanes = |f: &dyn Fn(usize) -> f64| -> [f64; L] { std::array::from_fn(f) };
+    // x = n·π/2 + (r + tail), |r + tail| ≤ π/4 (fdlibm's medium-size case). The low bits of
+    // `shifted` hold n in two's complement.
+    let shifted = lanes(&|i| x[i] * INV_PIO2 + TO_INT);
+    let f = lanes(&|i| shifted[i] - TO_INT);
+    let mut r = lanes(&|i| x[i] - f[i] * PIO2_1); // exact: f·PIO2_1 has at most 53 bits
+    let mut w = lanes(&|i| f[i] * PIO2_1T);
+    let mut y = lanes(&|i| r[i] - w[i]);
     let exponent = |v: f64| ((v.to_bits() >> 52) & 0x7ff) as i64;
-    let f = (x * INV_PIO2 + TO_INT) - TO_INT;
-    let n = f as i64;
-    let mut r = x - f * PIO2_1; // exact: f·PIO2_1 has at most 53 bits
-    let mut w = f * PIO2_1T;
-    let mut y = r - w;
-    let e = exponent(x);
-    if e - exponent(y) > 16 {
-        // Cancellation: x is close to a multiple of π/2; a second round, good to 118 bits.
+    let cancels = |y: &[f64; L], limit: i64| (0..L).any(|i| exponent(x[i]) - exponent(y[i]) > limit);
+    if cancels(&y, 16) {
+        // x is close to a multiple of π/2: a second round, good to 118 bits, and a third
+        // where even that cancels. Both are merely more precise, so all lanes take them.
         let t = r;
-        w = f * PIO2_2;
-        r = t - w;
-        w = f * PIO2_2T - ((t - r) - w);
-        y = r - w;
-        if e - exponent(y) > 49 {
+        w = lanes(&|i| f[i] * PIO2_2);
+        r = lanes(&|i| t[i] - w[i]);
+        w = lanes(&|i| f[i] * PIO2_2T - ((t[i] - r[i]) - w[i]));
+        y = lanes(&|i| r[i] - w[i]);
+        if cancels(&y, 49) {
             let t = r;
-            w = f * PIO2_3;
-            r = t - w;
-            w = f * PIO2_3T - ((t - r) - w);
-            y = r - w;
+            w = lanes(&|i| f[i] * PIO2_3);
+            r = lanes(&|i| t[i] - w[i]);
+            w = lanes(&|i| f[i] * PIO2_3T - ((t[i] - r[i]) - w[i]));
+            y = lanes(&|i| r[i] - w[i]);
         }
     }
-    (n, y, (r - y) - w)
-}
+    let tail = lanes(&|i| (r[i] - y[i]) - w[i]);
 
-/// sin(x + y) for |x| ≤ π/4, y a tiny correction (fdlibm `__kernel_sin`).
-#[inline(always)]
-fn kernel_sin(x: f64, y: f64) -> f64 {
-    let z = x * x;
-    let w = z * z;
-    let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
-    let v = z * x;
-    x - ((z * (0.5 * y - v * r) - y) - v * S1)
-}
+    // The kernels (fdlibm __kernel_sin and __kernel_cos) on r = y + tail.
+    let z = lanes(&|i| y[i] * y[i]);
+    let zz = lanes(&|i| z[i] * z[i]);
+    let v = lanes(&|i| z[i] * y[i]);
+    let rs = lanes(&|i| S2 + z[i] * (S3 + z[i] * S4) + z[i] * zz[i] * (S5 + z[i] * S6));
+    let s = lanes(&|i| y[i] - ((z[i] * (0.5 * tail[i] - v[i] * rs[i]) - tail[i]) - v[i] * S1));
+    let rc = lanes(&|i| {
+        z[i] * (C1 + z[i] * (C2 + z[i] * C3)) + zz[i] * zz[i] * (C4 + z[i] * (C5 + z[i] * C6))
+    });
+    let hz = lanes(&|i| 0.5 * z[i]);
+    let one_minus_hz = lanes(&|i| 1.0 - hz[i]);
+    let c = lanes(&|i| {
+        one_minus_hz[i] + (((1.0 - one_minus_hz[i]) - hz[i]) + (z[i] * rc[i] - y[i] * tail[i]))
+    });
 
-/// cos(x + y) for |x| ≤ π/4, y a tiny correction (fdlibm `__kernel_cos`).
-#[inline(always)]
-fn kernel_cos(x: f64, y: f64) -> f64 {
-    let z = x * x;
-    let w = z * z;
-    let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
-    let hz = 0.5 * z;
-    let w = 1.0 - hz;
-    w + (((1.0 - w) - hz) + (z * r - x * y))
+    // Quadrant n mod 4: (s, c), (c, −s), (−s, −c), (−c, s), by bit masks.
+    let mut sin = [0.0; L];
+    let mut cos = [0.0; L];
+    for i in 0..L {
+        let n = shifted[i].to_bits();
+        let swap = (n & 1).wrapping_neg();
+        let (sb, cb) = (s[i].to_bits(), c[i].to_bits());
+        let sin_sign = ((n >> 1) & 1) << 63;
+        let cos_sign = ((n.wrapping_add(1) >> 1) & 1) << 63;
+        sin[i] = f64::from_bits(((sb & !swap) | (cb & swap)) ^ sin_sign);
+        cos[i] = f64::from_bits(((cb & !swap) | (sb & swap)) ^ cos_sign);
+    }
+    (sin, cos)
 }
 
 #[cfg(test)]
@@ -126,10 +133,14 @@ mod tests {
     }
 
     fn assert_close(x: f64) {
-        let (s, c) = sin_cos(x);
         let (s_ref, c_ref) = x.sin_cos();
+        let (s, c) = sin_cos(x);
         assert!(ulps(s, s_ref) <= 1, "sin({x:e}) = {s:e}, std {s_ref:e}");
         assert!(ulps(c, c_ref) <= 1, "cos({x:e}) = {c:e}, std {c_ref:e}");
+        // The paired version, with a partner that does not need the extra reduction rounds.
+        let ([s, _], [c, _]) = sin_cos2([x, 0.5]);
+        assert!(ulps(s, s_ref) <= 1, "sin_cos2: sin({x:e}) = {s:e}, std {s_ref:e}");
+        assert!(ulps(c, c_ref) <= 1, "sin_cos2: cos({x:e}) = {c:e}, std {c_ref:e}");
     }
 
     #[test]
