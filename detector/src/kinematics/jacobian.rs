@@ -1,0 +1,117 @@
+//! The position Jacobian J(q) of the elbow arm (ṗ = J q̇, base frame), its time derivative
+//! J̇(q, q̇), its conditioning and the solution of J x = b.
+//!
+//! In the orthonormal basis (e_φ, e_r, e_z) = ((−s₁, c₁, 0), (c₁, s₁, 0), (0, 0, 1)) the
+//! Jacobian is block diagonal: u ⊕ P with the planar 2R block
+//! P = [[−v, −a₃ s₂₃], [σ u, σ a₃ c₂₃]] (σ = sin α₁), det P = σ a₂ a₃ sin θ₃. Its singular
+//! values are |u| and those of P: the arm is singular with the tip on the axis of joint 1
+//! (u = 0) or with the elbow stretched or folded (sin θ₃ = 0).
+
+use super::{ElbowArm, KinematicsError};
+
+impl ElbowArm {
+    /// Position Jacobian J(q) = ∂p/∂q [m/rad] in the base frame, at joint angles `q` [rad].
+    pub fn jacobian(&self, q: &[f64; 3]) -> [[f64; 3]; 3] {
+        let t = self.trig(q);
+        let sigma = self.twist_sign;
+        let a3s23 = self.a3 * t.s23;
+        let a3c23 = self.a3 * t.c23;
+        [
+            [-t.s1 * t.u, -t.c1 * t.v, -t.c1 * a3s23],
+            [t.c1 * t.u, -t.s1 * t.v, -t.s1 * a3s23],
+            [0.0, sigma * t.u, sigma * a3c23],
+        ]
+    }
+
+    /// Time derivative J̇(q, q̇) of the position Jacobian [m/(rad·s)], at joint angles `q` [rad]
+    /// and joint velocities `qd` [rad/s]; J̇ q̇ is the velocity-dependent part of the
+    /// end-effector acceleration p̈ = J q̈ + J̇ q̇.
+    pub fn jacobian_derivative(&self, q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
+        let t = self.trig(q);
+        let sigma = self.twist_sign;
+        let w1 = qd[0];
+        let w23 = qd[1] + qd[2];
+        let a3s23 = self.a3 * t.s23;
+        let a3c23 = self.a3 * t.c23;
+        // u̇ and v̇ from ∂u/∂θ₂ = −v, ∂u/∂θ₃ = −a₃ s₂₃, ∂v/∂θ₂ = u, ∂v/∂θ₃ = a₃ c₂₃.
+        let ud = -t.v * qd[1] - a3s23 * qd[2];
+        let vd = t.u * qd[1] + a3c23 * qd[2];
+        [
+            [
+                -t.c1 * w1 * t.u - t.s1 * ud,
+                t.s1 * w1 * t.v - t.c1 * vd,
+                t.s1 * w1 * a3s23 - t.c1 * a3c23 * w23,
+            ],
+            [
+                -t.s1 * w1 * t.u + t.c1 * ud,
+                -t.c1 * w1 * t.v - t.s1 * vd,
+                -t.c1 * w1 * a3s23 - t.s1 * a3c23 * w23,
+            ],
+            [0.0, sigma * ud, -sigma * a3s23 * w23],
+        ]
+    }
+
+    /// Inverse condition number σ_min(J)/σ_max(J) of the Jacobian at `q` [rad]: 1 for an
+    /// isotropic configuration, 0 at a singularity. Dimensionless (every column is in m/rad).
+    pub fn inverse_condition(&self, q: &[f64; 3]) -> f64 {
+        let t = self.trig(q);
+        let (p_max, p_min) = self.planar_singular_values(&t);
+        let u = t.u.abs();
+        let largest = u.max(p_max);
+        if largest == 0.0 {
+            return 0.0;
+        }
+        u.min(p_min) / largest
+    }
+
+    /// Largest and smallest singular values of the planar block P [m/rad].
+    fn planar_singular_values(&self, t: &super::elbow::Trig) -> (f64, f64) {
+        let frobenius2 = t.u * t.u + t.v * t.v + self.a3 * self.a3;
+        let det = (self.a2 * self.a3 * t.s3).abs();
+        let discriminant = (frobenius2 * frobenius2 - 4.0 * det * det).max(0.0);
+        let max2 = 0.5 * (frobenius2 + discriminant.sqrt());
+        if max2 == 0.0 {
+            return (0.0, 0.0);
+        }
+        (max2.sqrt(), det / max2.sqrt())
+    }
+
+    /// Solves J(q) x = b for x, e.g. joint velocities [rad/s] from an end-effector velocity
+    /// `b` [m/s]. Fails with [`KinematicsError::Singular`] when the inverse condition number
+    /// at `q` is below `min_inverse_condition`, with [`KinematicsError::NonFinite`] when `q`
+    /// or `b` is not finite.
+    pub fn solve_jacobian(
+        &self,
+        q: &[f64; 3],
+        b: &[f64; 3],
+        min_inverse_condition: f64,
+    ) -> Result<[f64; 3], KinematicsError> {
+        for (name, value) in [("configuration q [rad]", q), ("right-hand side b", b)] {
+            if !value.iter().all(|x| x.is_finite()) {
+                return Err(KinematicsError::NonFinite {
+                    name,
+                    value: *value,
+                });
+            }
+        }
+        let inverse_condition = self.inverse_condition(q);
+        if inverse_condition < min_inverse_condition {
+            return Err(KinematicsError::Singular {
+                q: *q,
+                inverse_condition,
+                limit: min_inverse_condition,
+            });
+        }
+        let t = self.trig(q);
+        let sigma = self.twist_sign;
+        let b_phi = -t.s1 * b[0] + t.c1 * b[1];
+        let b_r = t.c1 * b[0] + t.s1 * b[1];
+        let b_z = b[2];
+        let det = sigma * self.a2 * self.a3 * t.s3;
+        Ok([
+            b_phi / t.u,
+            (sigma * self.a3 * t.c23 * b_r + self.a3 * t.s23 * b_z) / det,
+            (-sigma * t.u * b_r - t.v * b_z) / det,
+        ])
+    }
+}

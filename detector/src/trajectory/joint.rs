@@ -1,0 +1,110 @@
+//! The desired motion in the joint space (paper §5.1): q_d by inverse kinematics on a fixed
+//! branch, q̇_d = J⁻¹ ṗ_d, q̈_d = J⁻¹ (p̈_d − J̇ q̇_d).
+
+use dynamics::model::mat_vec;
+
+use super::{Path, TrajectoryError};
+use crate::kinematics::{Branch, ElbowArm};
+
+/// Default smallest inverse condition number σ_min(J)/σ_max(J) accepted along a reference;
+/// the paper's path stays above 0.26 on its branch.
+pub const DEFAULT_MIN_INVERSE_CONDITION: f64 = 1e-2;
+
+/// Desired joint position, velocity and acceleration at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointSample {
+    /// q_d [rad], each in (−π, π].
+    pub q: [f64; 3],
+    /// q̇_d [rad/s].
+    pub qd: [f64; 3],
+    /// q̈_d [rad/s²].
+    pub qdd: [f64; 3],
+}
+
+/// A Cartesian path mapped to the joint space of an elbow arm on one inverse-kinematics
+/// branch.
+#[derive(Debug, Clone, PartialEq)]
+pub struct JointReference {
+    path: Path,
+    arm: ElbowArm,
+    branch: Branch,
+    min_inverse_condition: f64,
+}
+
+impl JointReference {
+    /// `path` on `arm`, branch `branch`, refusing configurations with an inverse condition
+    /// number below [`DEFAULT_MIN_INVERSE_CONDITION`].
+    pub fn new(path: Path, arm: ElbowArm, branch: Branch) -> JointReference {
+        JointReference {
+            path,
+            arm,
+            branch,
+            min_inverse_condition: DEFAULT_MIN_INVERSE_CONDITION,
+        }
+    }
+
+    /// The same reference with another singularity limit (an inverse condition number in
+    /// (0, 1]).
+    pub fn with_min_inverse_condition(self, min_inverse_condition: f64) -> JointReference {
+        JointReference {
+            min_inverse_condition,
+            ..self
+        }
+    }
+
+    /// The Cartesian path.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// The arm.
+    pub fn arm(&self) -> &ElbowArm {
+        &self.arm
+    }
+
+    /// The inverse-kinematics branch.
+    pub fn branch(&self) -> Branch {
+        self.branch
+    }
+
+    /// q_d, q̇_d, q̈_d at time `t` [s]; an error naming the time, the position and the
+    /// configuration when p_d is out of reach or too close to a singularity. Allocation-free.
+    pub fn sample(&self, t: f64) -> Result<JointSample, TrajectoryError> {
+        let cartesian = self.path.sample(t);
+        let at = |source| TrajectoryError::JointSpace {
+            time: t,
+            p: cartesian.p,
+            source,
+        };
+        let q = self.arm.inverse(&cartesian.p, self.branch).map_err(at)?;
+        let qd = self
+            .arm
+            .solve_jacobian(&q, &cartesian.v, self.min_inverse_condition)
+            .map_err(at)?;
+        let bias = mat_vec(&self.arm.jacobian_derivative(&q, &qd), &qd);
+        let rhs = std::array::from_fn(|k| cartesian.a[k] - bias[k]);
+        let qdd = self
+            .arm
+            .solve_jacobian(&q, &rhs, self.min_inverse_condition)
+            .map_err(at)?;
+        Ok(JointSample { q, qd, qdd })
+    }
+
+    /// Samples the whole path every `step` [s] from 0 to its end (inclusive) and returns the
+    /// first error (or a non-positive `step`): a check before a simulation starts. On success,
+    /// the smallest inverse condition number met.
+    pub fn validate(&self, step: f64) -> Result<f64, TrajectoryError> {
+        let duration = self.path.duration();
+        if !(step.is_finite() && step > 0.0) {
+            return Err(TrajectoryError::SampleStep { step });
+        }
+        let steps = (duration / step).ceil() as usize;
+        let mut worst = f64::INFINITY;
+        for k in 0..=steps {
+            let t = (k as f64 * step).min(duration);
+            let sample = self.sample(t)?;
+            worst = worst.min(self.arm.inverse_condition(&sample.q));
+        }
+        Ok(worst)
+    }
+}
