@@ -310,52 +310,36 @@ pub enum DescriptionError {
         /// What is wrong with it.
         problem: String,
     },
+    /// A joint's table has a key the format does not know (often a typo).
+    #[error("{file}: joint {joint}: unknown key `{key}`; expected one of {expected}")]
+    UnknownKey {
+        /// The description file.
+        file: String,
+        /// The joint, numbered from 1.
+        joint: usize,
+        /// The unknown key with its table's prefix, e.g. `link.mas`.
+        key: String,
+        /// The keys that table accepts.
+        expected: String,
+    },
 }
 
-/// A number or a string in the file: angles may be written either way.
-#[derive(Deserialize)]
-#[serde(untagged)]
-enum RawAngle {
-    Number(f64),
-    Text(String),
-}
-
+/// The top level of a description file. Each joint is kept as a table and read key by key
+/// ([`read_joint`]), so that every problem with it names the joint and the key.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawRobot {
     gravity: [f64; 3],
     #[serde(default)]
-    joint: Vec<RawJoint>,
+    joint: Vec<toml::Table>,
 }
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawJoint {
-    kind: JointKind,
-    a: f64,
-    alpha: RawAngle,
-    d: Option<f64>,
-    theta: Option<RawAngle>,
-    offset: Option<RawAngle>,
-    link: RawLink,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawLink {
-    mass: f64,
-    com: [f64; 3],
-    inertia: Option<[[f64; 3]; 3]>,
-    cylinder: Option<RawCylinder>,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawCylinder {
-    length: f64,
-    radius: f64,
-    axis: Axis,
-}
+/// The keys of a `[[joint]]` table.
+const JOINT_KEYS: &[&str] = &["kind", "a", "alpha", "d", "theta", "offset", "link"];
+/// The keys of a `[joint.link]` table.
+const LINK_KEYS: &[&str] = &["mass", "com", "inertia", "cylinder"];
+/// The keys of a `cylinder` table.
+const CYLINDER_KEYS: &[&str] = &["length", "radius", "axis"];
 
 impl RobotDescription {
     /// Reads and validates the description in `path`; the robot's name is the file stem.
@@ -382,7 +366,7 @@ impl RobotDescription {
     ) -> Result<RobotDescription, DescriptionError> {
         let raw: RawRobot = toml::from_str(source).map_err(|e| DescriptionError::Format {
             file: file.to_owned(),
-            message: e.to_string().trim_end().to_owned(),
+            message: one_line(source, &e),
         })?;
         let robot_err = |key, problem: String| DescriptionError::Robot {
             file: file.to_owned(),
@@ -413,12 +397,24 @@ impl RobotDescription {
             .joint
             .into_iter()
             .enumerate()
-            .map(|(i, j)| {
-                validate_joint(j).map_err(|(key, problem)| DescriptionError::Joint {
-                    file: file.to_owned(),
-                    joint: i + 1,
-                    key,
-                    problem,
+            .map(|(i, table)| {
+                read_joint(table).map_err(|problem| match problem {
+                    JointProblem::Value(key, problem) => DescriptionError::Joint {
+                        file: file.to_owned(),
+                        joint: i + 1,
+                        key,
+                        problem,
+                    },
+                    JointProblem::UnknownKey { key, expected } => DescriptionError::UnknownKey {
+                        file: file.to_owned(),
+                        joint: i + 1,
+                        key,
+                        expected: expected
+                            .iter()
+                            .map(|k| format!("`{k}`"))
+                            .collect::<Vec<_>>()
+                            .join(", "),
+                    },
                 })
             })
             .collect::<Result<Vec<_>, _>>()?;
@@ -471,70 +467,164 @@ impl RobotDescription {
     }
 }
 
+/// A problem with one key of a joint: the key (with its table's prefix, e.g. `link.mass`) and
+/// what is wrong with its value.
 type Invalid = (&'static str, String);
 
-fn validate_joint(raw: RawJoint) -> Result<Joint, Invalid> {
-    let angle = |key: &'static str, value: RawAngle| -> Result<Angle, Invalid> {
-        match value {
-            RawAngle::Number(x) if x.is_finite() => Ok(if x == 0.0 {
-                Angle::ZERO
-            } else {
-                Angle::Radians(x)
-            }),
-            RawAngle::Number(x) => Err((key, format!("must be finite, got {x}"))),
-            RawAngle::Text(t) => Angle::parse(&t).map_err(|p| (key, p)),
+/// Why one joint's table was rejected; [`RobotDescription::parse`] adds the file and joint.
+enum JointProblem {
+    /// A key is missing or its value is invalid.
+    Value(&'static str, String),
+    /// A key the table does not accept.
+    UnknownKey {
+        key: String,
+        expected: &'static [&'static str],
+    },
+}
+
+impl From<Invalid> for JointProblem {
+    fn from((key, problem): Invalid) -> JointProblem {
+        JointProblem::Value(key, problem)
+    }
+}
+
+/// A TOML error on one line: `line L, column C: message` (the parser's own text spans several
+/// lines with a source excerpt).
+fn one_line(source: &str, error: &toml::de::Error) -> String {
+    let message = error.message().trim_end().replace('\n', "; ");
+    match error.span() {
+        Some(span) => {
+            let before = &source[..span.start.min(source.len())];
+            let line = before.matches('\n').count() + 1;
+            let column = before[before.rfind('\n').map_or(0, |i| i + 1)..]
+                .chars()
+                .count()
+                + 1;
+            format!("line {line}, column {column}: {message}")
         }
-    };
-    let length = |key: &'static str, value: f64| -> Result<f64, Invalid> {
-        if value.is_finite() {
-            Ok(value)
+        None => message,
+    }
+}
+
+/// Rejects a key of `table` that is not in `allowed`; `prefix` is the table's path (`link.`).
+fn check_keys(
+    table: &toml::Table,
+    prefix: &str,
+    allowed: &'static [&'static str],
+) -> Result<(), JointProblem> {
+    match table.keys().find(|k| !allowed.contains(&k.as_str())) {
+        Some(key) => Err(JointProblem::UnknownKey {
+            key: format!("{prefix}{key}"),
+            expected: allowed,
+        }),
+        None => Ok(()),
+    }
+}
+
+/// The value of `key` in `table`, if present; `key` is the dotted path used in messages
+/// (`link.mass`) and is looked up by its last segment.
+fn optional<T: serde::de::DeserializeOwned>(
+    table: &mut toml::Table,
+    key: &'static str,
+) -> Result<Option<T>, Invalid> {
+    let name = key.rsplit('.').next().unwrap_or(key);
+    table
+        .remove(name)
+        .map(|value| {
+            value
+                .try_into()
+                .map_err(|e: toml::de::Error| (key, e.message().trim_end().to_owned()))
+        })
+        .transpose()
+}
+
+/// The value of `key` in `table`, which must be present.
+fn required<T: serde::de::DeserializeOwned>(
+    table: &mut toml::Table,
+    key: &'static str,
+) -> Result<T, Invalid> {
+    optional(table, key)?.ok_or((key, "missing key".to_owned()))
+}
+
+/// A finite length [m].
+fn length(key: &'static str, value: f64) -> Result<f64, Invalid> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err((key, format!("must be finite, got {value}")))
+    }
+}
+
+/// An angle written as a number of radians or as a string (`"pi/2"`, `"90deg"`).
+fn angle(key: &'static str, value: toml::Value) -> Result<Angle, Invalid> {
+    let radians = |x: f64| {
+        if !x.is_finite() {
+            Err((key, format!("must be finite, got {x}")))
+        } else if x == 0.0 {
+            Ok(Angle::ZERO)
         } else {
-            Err((key, format!("must be finite, got {value}")))
+            Ok(Angle::Radians(x))
         }
     };
-    let a = length("a", raw.a)?;
-    let alpha = angle("alpha", raw.alpha)?;
-    let (d, theta) = match raw.kind {
+    match value {
+        toml::Value::Float(x) => radians(x),
+        toml::Value::Integer(i) => radians(i as f64),
+        toml::Value::String(t) => Angle::parse(&t).map_err(|p| (key, p)),
+        other => Err((
+            key,
+            format!(
+                "expected an angle (a number of radians or a string such as \"pi/2\" or \"90deg\"), got {}",
+                other.type_str()
+            ),
+        )),
+    }
+}
+
+fn read_joint(mut table: toml::Table) -> Result<Joint, JointProblem> {
+    check_keys(&table, "", JOINT_KEYS)?;
+    let kind: JointKind = required(&mut table, "kind")?;
+    let a = length("a", required(&mut table, "a")?)?;
+    let alpha = angle("alpha", required(&mut table, "alpha")?)?;
+    let offset: Option<toml::Value> = optional(&mut table, "offset")?;
+    let (d, theta) = match kind {
         JointKind::Revolute => {
-            if raw.theta.is_some() {
-                return Err((
+            if table.contains_key("theta") {
+                return Err(JointProblem::Value(
                     "theta",
                     "a revolute joint's θ is its variable q: write its constant part as `offset`"
                         .to_owned(),
                 ));
             }
-            let d = length("d", raw.d.ok_or(("d", "missing key".to_owned()))?)?;
-            let offset = raw.offset.map_or(Ok(Angle::ZERO), |o| angle("offset", o))?;
+            let d = length("d", required(&mut table, "d")?)?;
+            let offset = offset.map_or(Ok(Angle::ZERO), |o| angle("offset", o))?;
             (d, offset)
         }
         JointKind::Prismatic => {
-            if raw.d.is_some() {
-                return Err((
+            if table.contains_key("d") {
+                return Err(JointProblem::Value(
                     "d",
                     "a prismatic joint's d is its variable q: write its constant part as `offset`"
                         .to_owned(),
                 ));
             }
-            let theta = angle(
-                "theta",
-                raw.theta.ok_or(("theta", "missing key".to_owned()))?,
-            )?;
-            let offset = match raw.offset {
+            let theta = angle("theta", required(&mut table, "theta")?)?;
+            let offset = match offset {
                 None => 0.0,
-                Some(RawAngle::Number(x)) => length("offset", x)?,
-                Some(RawAngle::Text(t)) => {
-                    return Err((
+                Some(toml::Value::Float(x)) => length("offset", x)?,
+                Some(toml::Value::Integer(i)) => i as f64,
+                Some(other) => {
+                    return Err(JointProblem::Value(
                         "offset",
-                        format!("a prismatic joint's offset is a length in metres, got {t:?}"),
+                        format!("a prismatic joint's offset is a length in metres, got {other}"),
                     ));
                 }
             };
             (offset, theta)
         }
     };
-    let link = validate_link(raw.link)?;
+    let link = read_link(required(&mut table, "link")?)?;
     Ok(Joint {
-        kind: raw.kind,
+        kind,
         a,
         alpha,
         d,
@@ -543,23 +633,28 @@ fn validate_joint(raw: RawJoint) -> Result<Joint, Invalid> {
     })
 }
 
-fn validate_link(raw: RawLink) -> Result<Link, Invalid> {
-    if !(raw.mass.is_finite() && raw.mass > 0.0) {
-        return Err((
+fn read_link(mut table: toml::Table) -> Result<Link, JointProblem> {
+    check_keys(&table, "link.", LINK_KEYS)?;
+    let mass: f64 = required(&mut table, "link.mass")?;
+    if !(mass.is_finite() && mass > 0.0) {
+        return Err(JointProblem::Value(
             "link.mass",
-            format!("must be positive and finite, got {}", raw.mass),
+            format!("must be positive and finite, got {mass}"),
         ));
     }
-    check_finite(&raw.com).map_err(|p| ("link.com", p))?;
-    let inertia = match (raw.inertia, raw.cylinder) {
+    let com: [f64; 3] = required(&mut table, "link.com")?;
+    check_finite(&com).map_err(|p| ("link.com", p))?;
+    let tensor: Option<[[f64; 3]; 3]> = optional(&mut table, "link.inertia")?;
+    let cylinder: Option<toml::Table> = optional(&mut table, "link.cylinder")?;
+    let inertia = match (tensor, cylinder) {
         (Some(_), Some(_)) => {
-            return Err((
+            return Err(JointProblem::Value(
                 "link.inertia",
                 "give either `inertia` or `cylinder`, not both".to_owned(),
             ));
         }
         (None, None) => {
-            return Err((
+            return Err(JointProblem::Value(
                 "link.inertia",
                 "missing: give `inertia` (3×3 tensor about the centre of mass) or `cylinder`"
                     .to_owned(),
@@ -569,27 +664,30 @@ fn validate_link(raw: RawLink) -> Result<Link, Invalid> {
             validate_tensor(&t).map_err(|p| ("link.inertia", p))?;
             Inertia::Tensor(t)
         }
-        (None, Some(c)) => {
+        (None, Some(mut c)) => {
+            check_keys(&c, "link.cylinder.", CYLINDER_KEYS)?;
+            let length: f64 = required(&mut c, "link.cylinder.length")?;
+            let radius: f64 = required(&mut c, "link.cylinder.radius")?;
+            let axis: Axis = required(&mut c, "link.cylinder.axis")?;
             for (key, value) in [
-                ("link.cylinder.length", c.length),
-                ("link.cylinder.radius", c.radius),
+                ("link.cylinder.length", length),
+                ("link.cylinder.radius", radius),
             ] {
                 if !(value.is_finite() && value > 0.0) {
-                    return Err((key, format!("must be positive and finite, got {value}")));
+                    return Err(JointProblem::Value(
+                        key,
+                        format!("must be positive and finite, got {value}"),
+                    ));
                 }
             }
             Inertia::Cylinder {
-                length: c.length,
-                radius: c.radius,
-                axis: c.axis,
+                length,
+                radius,
+                axis,
             }
         }
     };
-    Ok(Link {
-        mass: raw.mass,
-        com: raw.com,
-        inertia,
-    })
+    Ok(Link { mass, com, inertia })
 }
 
 fn check_finite(values: &[f64]) -> Result<(), String> {
