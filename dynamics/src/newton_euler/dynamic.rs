@@ -1,0 +1,212 @@
+//! [`DynamicNewtonEuler`]: the generic path for a chain whose number of joints is known only
+//! at run time (any description file), with `faer` matrices and columns. It runs the same
+//! recursions as [`NewtonEuler`](super::NewtonEuler), on heap workspace.
+
+use dynamics_gen::description::RobotDescription;
+use faer::{Col, Mat};
+
+use super::chain::JointConstants;
+use super::kinematics::{LinkPose, link_poses, link_velocities};
+use super::spatial::{Force, Motion, Vec3};
+use super::{NewtonEulerError, crba, energy, modified, momentum, rnea};
+
+/// The dynamics of an n-joint DH chain, n known at run time. Every method checks the length
+/// of its arguments and returns [`NewtonEulerError::Length`] rather than panicking.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DynamicNewtonEuler {
+    robot: String,
+    chain: Vec<JointConstants>,
+    /// Gravitational acceleration g₀ in the base frame [m/s²].
+    gravity: Vec3,
+}
+
+/// Every quantity of one state (q, q̇), from [`DynamicNewtonEuler::evaluate`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Evaluation {
+    /// Inertia matrix M(q).
+    pub m: Mat<f64>,
+    /// Coriolis/centrifugal factorization C(q, q̇) with Ṁ = C + Cᵀ.
+    pub c: Mat<f64>,
+    /// Gravity torque g(q).
+    pub g: Col<f64>,
+    /// Kinetic energy T [J].
+    pub t: f64,
+    /// Potential energy U [J] (zero with every centre of mass at the base origin's height).
+    pub u: f64,
+    /// Generalized momentum p = M q̇.
+    pub p: Col<f64>,
+    /// β = g − Cᵀ q̇.
+    pub beta: Col<f64>,
+}
+
+/// The kinematics of one state: link poses and velocities.
+struct State {
+    poses: Vec<LinkPose>,
+    velocities: Vec<Motion>,
+}
+
+impl DynamicNewtonEuler {
+    /// The model of `description` (already validated, so this cannot fail).
+    pub fn new(description: &RobotDescription) -> Self {
+        DynamicNewtonEuler {
+            robot: description.name.clone(),
+            chain: JointConstants::chain(description).collect(),
+            gravity: description.gravity,
+        }
+    }
+
+    /// Number of joints n.
+    pub fn dof(&self) -> usize {
+        self.chain.len()
+    }
+
+    /// Inertia matrix M(q), n × n, for joint positions `q` ([rad] or [m]).
+    pub fn mass_matrix(&self, q: &[f64]) -> Result<Mat<f64>, NewtonEulerError> {
+        let poses = self.poses(q)?;
+        Ok(self.square(|m| crba::mass_matrix(&poses, m)))
+    }
+
+    /// The factorization C(q, q̇) of the modified Newton–Euler algorithm, Ṁ = C + Cᵀ.
+    pub fn coriolis_matrix(&self, q: &[f64], qd: &[f64]) -> Result<Mat<f64>, NewtonEulerError> {
+        let state = self.state(q, qd)?;
+        Ok(self.square(|c| modified::coriolis_matrix(&state.poses, &state.velocities, c)))
+    }
+
+    /// Gravity torque g(q).
+    pub fn gravity(&self, q: &[f64]) -> Result<Col<f64>, NewtonEulerError> {
+        let poses = self.poses(q)?;
+        Ok(self.column(|g| rnea::gravity(&poses, self.gravity, g)))
+    }
+
+    /// Kinetic energy T = ½ q̇ᵀ M q̇ [J].
+    pub fn kinetic_energy(&self, q: &[f64], qd: &[f64]) -> Result<f64, NewtonEulerError> {
+        let state = self.state(q, qd)?;
+        Ok(energy::kinetic_energy(&state.poses, &state.velocities))
+    }
+
+    /// Potential energy U(q) [J], zero with every centre of mass at the base origin's height.
+    pub fn potential_energy(&self, q: &[f64]) -> Result<f64, NewtonEulerError> {
+        Ok(energy::potential_energy(&self.poses(q)?, self.gravity))
+    }
+
+    /// Generalized momentum p = M(q) q̇.
+    pub fn momentum(&self, q: &[f64], qd: &[f64]) -> Result<Col<f64>, NewtonEulerError> {
+        let (p, _) = self.momentum_and_coriolis_transpose(&self.state(q, qd)?);
+        Ok(Col::from_fn(self.dof(), |i| p[i]))
+    }
+
+    /// β(q, q̇) = g(q) − Cᵀ(q, q̇) q̇ (paper eq. 14).
+    pub fn beta(&self, q: &[f64], qd: &[f64]) -> Result<Col<f64>, NewtonEulerError> {
+        let state = self.state(q, qd)?;
+        Ok(self.beta_of(&state))
+    }
+
+    /// τ = M(q) q̈ + C(q, q̇) q̇ + g(q) by the recursive Newton–Euler algorithm.
+    pub fn inverse_dynamics(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+    ) -> Result<Col<f64>, NewtonEulerError> {
+        self.check("qd", qd)?;
+        self.check("qdd", qdd)?;
+        let poses = self.poses(q)?;
+        let mut forces = vec![Force::ZERO; self.dof()];
+        Ok(self
+            .column(|tau| rnea::inverse_dynamics(&poses, qd, qdd, self.gravity, &mut forces, tau)))
+    }
+
+    /// M(q) q̈ + C(q, q̇) v + g(q) by the modified Newton–Euler algorithm, for an auxiliary
+    /// velocity `v`.
+    pub fn modified_newton_euler(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        v: &[f64],
+        qdd: &[f64],
+    ) -> Result<Col<f64>, NewtonEulerError> {
+        self.check("qd", qd)?;
+        self.check("v", v)?;
+        self.check("qdd", qdd)?;
+        let poses = self.poses(q)?;
+        let mut forces = vec![Force::ZERO; self.dof()];
+        Ok(self.column(|tau| {
+            modified::modified_newton_euler(&poses, qd, v, qdd, self.gravity, &mut forces, tau)
+        }))
+    }
+
+    /// M, C, g, T, U, p and β of one state, sharing its kinematics.
+    pub fn evaluate(&self, q: &[f64], qd: &[f64]) -> Result<Evaluation, NewtonEulerError> {
+        let state = self.state(q, qd)?;
+        let (p, _) = self.momentum_and_coriolis_transpose(&state);
+        Ok(Evaluation {
+            m: self.square(|m| crba::mass_matrix(&state.poses, m)),
+            c: self.square(|c| modified::coriolis_matrix(&state.poses, &state.velocities, c)),
+            g: self.column(|g| rnea::gravity(&state.poses, self.gravity, g)),
+            t: energy::kinetic_energy(&state.poses, &state.velocities),
+            u: energy::potential_energy(&state.poses, self.gravity),
+            p: Col::from_fn(self.dof(), |i| p[i]),
+            beta: self.beta_of(&state),
+        })
+    }
+
+    fn check(&self, argument: &'static str, values: &[f64]) -> Result<(), NewtonEulerError> {
+        if values.len() == self.dof() {
+            Ok(())
+        } else {
+            Err(NewtonEulerError::Length {
+                robot: self.robot.clone(),
+                argument,
+                expected: self.dof(),
+                found: values.len(),
+            })
+        }
+    }
+
+    fn poses(&self, q: &[f64]) -> Result<Vec<LinkPose>, NewtonEulerError> {
+        self.check("q", q)?;
+        let mut poses = vec![LinkPose::default(); self.dof()];
+        link_poses(&self.chain, q, &mut poses);
+        Ok(poses)
+    }
+
+    fn state(&self, q: &[f64], qd: &[f64]) -> Result<State, NewtonEulerError> {
+        self.check("qd", qd)?;
+        let poses = self.poses(q)?;
+        let mut velocities = vec![Motion::ZERO; self.dof()];
+        link_velocities(&poses, qd, &mut velocities);
+        Ok(State { poses, velocities })
+    }
+
+    fn momentum_and_coriolis_transpose(&self, state: &State) -> (Vec<f64>, Vec<f64>) {
+        let (mut p, mut ct_qd) = (vec![0.0; self.dof()], vec![0.0; self.dof()]);
+        momentum::momentum_and_coriolis_transpose(
+            &state.poses,
+            &state.velocities,
+            &mut p,
+            &mut ct_qd,
+        );
+        (p, ct_qd)
+    }
+
+    fn beta_of(&self, state: &State) -> Col<f64> {
+        let (_, ct_qd) = self.momentum_and_coriolis_transpose(state);
+        let g = self.column(|g| rnea::gravity(&state.poses, self.gravity, g));
+        Col::from_fn(self.dof(), |i| g[i] - ct_qd[i])
+    }
+
+    /// An n × n matrix filled by `fill` in row-major order.
+    fn square(&self, fill: impl FnOnce(&mut [f64])) -> Mat<f64> {
+        let n = self.dof();
+        let mut rows = vec![0.0; n * n];
+        fill(&mut rows);
+        Mat::from_fn(n, n, |i, j| rows[i * n + j])
+    }
+
+    /// An n-column filled by `fill`.
+    fn column(&self, fill: impl FnOnce(&mut [f64])) -> Col<f64> {
+        let mut values = vec![0.0; self.dof()];
+        fill(&mut values);
+        Col::from_fn(self.dof(), |i| values[i])
+    }
+}

@@ -1,0 +1,154 @@
+//! [`NewtonEuler`]: the generic path for a chain whose number of joints N is known at compile
+//! time. Every call works on stack arrays and never allocates.
+
+use dynamics_gen::description::RobotDescription;
+
+use super::chain::JointConstants;
+use super::kinematics::{LinkPose, link_poses, link_velocities};
+use super::spatial::{Force, Motion, Vec3};
+use super::{NewtonEulerError, crba, energy, modified, momentum, rnea};
+use crate::model::{DynamicsModel, Mcgt};
+
+/// The dynamics of an N-joint DH chain computed numerically by Newton–Euler recursions:
+/// recursive Newton–Euler for τ and g, the modified Newton–Euler of De Luca & Ferrajoli
+/// (2009) for C, the composite-rigid-body algorithm for M (see [`super`]).
+///
+/// ```
+/// use dynamics::{DynamicsModel, NewtonEuler, robots};
+///
+/// let arm = NewtonEuler::<3>::new(&robots::builtin("elbow3r").unwrap()).unwrap();
+/// let g = arm.gravity(&[0.0; 3]);
+/// assert!((g[1] - 58.86).abs() < 1e-12);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct NewtonEuler<const N: usize> {
+    chain: [JointConstants; N],
+    /// Gravitational acceleration g₀ in the base frame [m/s²].
+    gravity: Vec3,
+}
+
+impl<const N: usize> NewtonEuler<N> {
+    /// The model of `description`, which must have exactly N joints.
+    pub fn new(description: &RobotDescription) -> Result<Self, NewtonEulerError> {
+        let chain: Vec<JointConstants> = JointConstants::chain(description).collect();
+        let found = chain.len();
+        let chain = chain.try_into().map_err(|_| NewtonEulerError::JointCount {
+            robot: description.name.clone(),
+            expected: N,
+            found,
+        })?;
+        Ok(NewtonEuler {
+            chain,
+            gravity: description.gravity,
+        })
+    }
+
+    /// Joint forces τ = M(q) q̈ + C(q, q̇) q̇ + g(q) [N·m or N] by the recursive Newton–Euler
+    /// algorithm, for positions `q`, velocities `qd` and accelerations `qdd` (paper eq. 1).
+    pub fn inverse_dynamics(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+        let poses = self.poses(q);
+        let mut forces = [Force::ZERO; N];
+        let mut tau = [0.0; N];
+        rnea::inverse_dynamics(&poses, qd, qdd, self.gravity, &mut forces, &mut tau);
+        tau
+    }
+
+    /// M(q) q̈ + C(q, q̇) v + g(q) [N·m or N] by the modified Newton–Euler algorithm, for an
+    /// auxiliary velocity `v` ([rad/s] or [m/s]); C is the factorization of
+    /// [`DynamicsModel::coriolis_matrix`].
+    pub fn modified_newton_euler(
+        &self,
+        q: &[f64; N],
+        qd: &[f64; N],
+        v: &[f64; N],
+        qdd: &[f64; N],
+    ) -> [f64; N] {
+        let poses = self.poses(q);
+        let mut forces = [Force::ZERO; N];
+        let mut tau = [0.0; N];
+        modified::modified_newton_euler(&poses, qd, v, qdd, self.gravity, &mut forces, &mut tau);
+        tau
+    }
+
+    fn poses(&self, q: &[f64; N]) -> [LinkPose; N] {
+        let mut poses = [LinkPose::default(); N];
+        link_poses(&self.chain, q, &mut poses);
+        poses
+    }
+
+    fn velocities(poses: &[LinkPose; N], qd: &[f64; N]) -> [Motion; N] {
+        let mut velocities = [Motion::ZERO; N];
+        link_velocities(poses, qd, &mut velocities);
+        velocities
+    }
+
+    fn momentum_and_coriolis_transpose(
+        poses: &[LinkPose; N],
+        qd: &[f64; N],
+    ) -> ([f64; N], [f64; N]) {
+        let velocities = Self::velocities(poses, qd);
+        let (mut p, mut ct_qd) = ([0.0; N], [0.0; N]);
+        momentum::momentum_and_coriolis_transpose(poses, &velocities, &mut p, &mut ct_qd);
+        (p, ct_qd)
+    }
+}
+
+impl<const N: usize> DynamicsModel<N> for NewtonEuler<N> {
+    fn mass_matrix(&self, q: &[f64; N]) -> [[f64; N]; N] {
+        let mut m = [[0.0; N]; N];
+        crba::mass_matrix(&self.poses(q), m.as_flattened_mut());
+        m
+    }
+
+    fn coriolis_matrix(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N] {
+        let poses = self.poses(q);
+        let mut c = [[0.0; N]; N];
+        modified::coriolis_matrix(&poses, &Self::velocities(&poses, qd), c.as_flattened_mut());
+        c
+    }
+
+    fn gravity(&self, q: &[f64; N]) -> [f64; N] {
+        let mut g = [0.0; N];
+        rnea::gravity(&self.poses(q), self.gravity, &mut g);
+        g
+    }
+
+    fn kinetic_energy(&self, q: &[f64; N], qd: &[f64; N]) -> f64 {
+        let poses = self.poses(q);
+        energy::kinetic_energy(&poses, &Self::velocities(&poses, qd))
+    }
+
+    fn potential_energy(&self, q: &[f64; N]) -> f64 {
+        energy::potential_energy(&self.poses(q), self.gravity)
+    }
+
+    fn momentum(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+        Self::momentum_and_coriolis_transpose(&self.poses(q), qd).0
+    }
+
+    fn beta(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+        let poses = self.poses(q);
+        let (_, ct_qd) = Self::momentum_and_coriolis_transpose(&poses, qd);
+        let mut beta = [0.0; N];
+        rnea::gravity(&poses, self.gravity, &mut beta);
+        for (b, ct_qd) in beta.iter_mut().zip(ct_qd) {
+            *b -= ct_qd;
+        }
+        beta
+    }
+
+    fn mcgt(&self, q: &[f64; N], qd: &[f64; N]) -> Mcgt<N> {
+        let poses = self.poses(q);
+        let velocities = Self::velocities(&poses, qd);
+        let mut out = Mcgt {
+            m: [[0.0; N]; N],
+            c: [[0.0; N]; N],
+            g: [0.0; N],
+            t: energy::kinetic_energy(&poses, &velocities),
+        };
+        crba::mass_matrix(&poses, out.m.as_flattened_mut());
+        modified::coriolis_matrix(&poses, &velocities, out.c.as_flattened_mut());
+        rnea::gravity(&poses, self.gravity, &mut out.g);
+        out
+    }
+}
