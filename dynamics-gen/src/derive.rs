@@ -118,7 +118,8 @@ fn quarter_turn(k: i64, s: Poly, c: Poly) -> (Poly, Poly) {
 fn mat_mul(a: &[[Poly; 3]; 3], b: &[[Poly; 3]; 3], sy: &Symbols) -> [[Poly; 3]; 3] {
     std::array::from_fn(|i| {
         std::array::from_fn(|j| {
-            (0..3).fold(Poly::zero(), |acc, k| acc.add(&a[i][k].mul_raw(&b[k][j])))
+            (0..3)
+                .fold(Poly::zero(), |acc, k| acc.add(&a[i][k].mul_raw(&b[k][j])))
                 .reduce(sy)
         })
     })
@@ -235,7 +236,15 @@ pub fn derive(robot: &RobotDescription) -> Result<Derived, DeriveError> {
 
         // Linear Jacobian columns ∂p_c/∂q_j; angular columns: joint j's axis z_{j−1} in frame i.
         let Jv: Vec<[Poly; 3]> = (0..n)
-            .map(|j| std::array::from_fn(|k| if j <= i { p_c[k].d_dq(j, &sy) } else { Poly::zero() }))
+            .map(|j| {
+                std::array::from_fn(|k| {
+                    if j <= i {
+                        p_c[k].d_dq(j, &sy)
+                    } else {
+                        Poly::zero()
+                    }
+                })
+            })
             .collect();
         let Jw: Vec<[Poly; 3]> = (0..n)
             .map(|j| {

@@ -181,7 +181,11 @@ pub fn generate(description: impl AsRef<Path>, out_dir: impl AsRef<Path>) -> Res
     let robot = RobotDescription::load(path)?;
     let label = source_label(path);
     let generated = generate_source(&robot, &label)?;
-    write_output(out_dir.as_ref(), &format!("{}.rs", robot.name), &generated.source)?;
+    write_output(
+        out_dir.as_ref(),
+        &format!("{}.rs", robot.name),
+        &generated.source,
+    )?;
     Ok(generated.report)
 }
 

@@ -96,7 +96,11 @@ impl Dag {
 
     fn value(&self, v: Value) -> Option<f64> {
         match self.node(v.node) {
-            Node::Const(bits) => Some(if v.neg { -f64::from_bits(bits) } else { f64::from_bits(bits) }),
+            Node::Const(bits) => Some(if v.neg {
+                -f64::from_bits(bits)
+            } else {
+                f64::from_bits(bits)
+            }),
             _ => None,
         }
     }
@@ -145,14 +149,30 @@ impl Dag {
         match (self.value(x), self.value(y)) {
             (Some(a), Some(b)) => return self.constant(a * b),
             (Some(a), None) | (None, Some(a)) if a == 0.0 => return self.constant(0.0),
-            (Some(a), None) if a.abs() == 1.0 => return Value { node: y.node, neg: sign },
-            (None, Some(b)) if b.abs() == 1.0 => return Value { node: x.node, neg: sign },
+            (Some(a), None) if a.abs() == 1.0 => {
+                return Value {
+                    node: y.node,
+                    neg: sign,
+                };
+            }
+            (None, Some(b)) if b.abs() == 1.0 => {
+                return Value {
+                    node: x.node,
+                    neg: sign,
+                };
+            }
             _ => {}
         }
         self.commutative(x.node, y.node, sign, Node::Mul)
     }
 
-    fn commutative(&mut self, a: NodeId, b: NodeId, neg: bool, op: fn(NodeId, NodeId) -> Node) -> Value {
+    fn commutative(
+        &mut self,
+        a: NodeId,
+        b: NodeId,
+        neg: bool,
+        op: fn(NodeId, NodeId) -> Node,
+    ) -> Value {
         let node = self.intern(op(a.min(b), a.max(b)));
         Value { node, neg }
     }
@@ -163,9 +183,15 @@ impl Dag {
             return self.constant(0.0);
         }
         if a < b {
-            Value { node: self.intern(Node::Sub(a, b)), neg: false }
+            Value {
+                node: self.intern(Node::Sub(a, b)),
+                neg: false,
+            }
         } else {
-            Value { node: self.intern(Node::Sub(b, a)), neg: true }
+            Value {
+                node: self.intern(Node::Sub(b, a)),
+                neg: true,
+            }
         }
     }
 }
@@ -377,7 +403,13 @@ impl Function {
         self.outputs
             .values()
             .iter()
-            .map(|o| if o.neg { -values[o.node as usize] } else { values[o.node as usize] })
+            .map(|o| {
+                if o.neg {
+                    -values[o.node as usize]
+                } else {
+                    values[o.node as usize]
+                }
+            })
             .collect()
     }
 }
@@ -447,10 +479,17 @@ impl<'a> Lowerer<'a> {
                 .position(|a| matches!(&a.kind, AngleKind::Sum { terms } if terms == head))
                 .expect("every prefix of a run's sum is an angle too")
         };
-        let (sp, cp) = (self.symbols.angle(prefix).sin, self.symbols.angle(prefix).cos);
+        let (sp, cp) = (
+            self.symbols.angle(prefix).sin,
+            self.symbols.angle(prefix).cos,
+        );
         let (st, ct) = (self.symbols.angle(last).sin, self.symbols.angle(last).cos);
         let (sp, cp, st, ct) = (self.var(sp), self.var(cp), self.var(st), self.var(ct));
-        let st = if sign < 0 { Value { neg: !st.neg, ..st } } else { st };
+        let st = if sign < 0 {
+            Value { neg: !st.neg, ..st }
+        } else {
+            st
+        };
         if cos {
             let a = self.dag.mul(cp, ct);
             let b = self.dag.mul(sp, st);
@@ -574,14 +613,23 @@ impl Forms {
             FunctionKind::CoriolisMatrix => vec![K::Matrix(self.C.clone())],
             FunctionKind::Gravity => vec![K::Vector(self.g.clone())],
             FunctionKind::KineticEnergy => {
-                vec![K::Scalar(self.T.clone()), K::Scalar(self.kinetic_from_mass())]
+                vec![
+                    K::Scalar(self.T.clone()),
+                    K::Scalar(self.kinetic_from_mass()),
+                ]
             }
             FunctionKind::PotentialEnergy => vec![K::Scalar(self.U.clone())],
             FunctionKind::Momentum => {
-                vec![K::Vector(self.p.clone()), K::Vector(self.momentum_from_mass())]
+                vec![
+                    K::Vector(self.p.clone()),
+                    K::Vector(self.momentum_from_mass()),
+                ]
             }
             FunctionKind::Beta => {
-                vec![K::Vector(self.beta.clone()), K::Vector(self.beta_from_coriolis())]
+                vec![
+                    K::Vector(self.beta.clone()),
+                    K::Vector(self.beta_from_coriolis()),
+                ]
             }
             FunctionKind::Mcgt => [self.T.clone(), self.kinetic_from_mass()]
                 .into_iter()
@@ -595,7 +643,12 @@ enum Candidate {
     Matrix(Vec<Vec<Rc<Factored>>>),
     Vector(Vec<Rc<Factored>>),
     Scalar(Rc<Factored>),
-    Mcgt(Vec<Vec<Rc<Factored>>>, Vec<Vec<Rc<Factored>>>, Vec<Rc<Factored>>, Rc<Factored>),
+    Mcgt(
+        Vec<Vec<Rc<Factored>>>,
+        Vec<Vec<Rc<Factored>>>,
+        Vec<Rc<Factored>>,
+        Rc<Factored>,
+    ),
 }
 
 /// Lowers one function: every candidate formulation is lowered and the one with the fewest
@@ -620,7 +673,8 @@ pub fn lower(kind: FunctionKind, forms: &Forms, symbols: &Symbols) -> Function {
                 t: l.lower(t),
             },
         };
-        let mut named: Vec<(Var, Value)> = l.vars.iter().map(|(&var, &value)| (var, value)).collect();
+        let mut named: Vec<(Var, Value)> =
+            l.vars.iter().map(|(&var, &value)| (var, value)).collect();
         named.sort_by_key(|&(var, _)| std::cmp::Reverse(var));
         let labels = named
             .into_iter()

@@ -130,7 +130,8 @@ impl Simplifier {
                             AngleKind::Sum { terms } => terms.last().map_or(1, |t| t.1),
                             _ => 1,
                         };
-                        let (sp, cp) = (symbols.angle(prev_angle).sin, symbols.angle(prev_angle).cos);
+                        let (sp, cp) =
+                            (symbols.angle(prev_angle).sin, symbols.angle(prev_angle).cos);
                         let (ss, cs) = (symbols.angle(sum).sin, symbols.angle(sum).cos);
                         // θ = sign·(φ − φ_prev): cos θ = c c_prev + s s_prev, sin θ = sign·(s c_prev − c s_prev)
                         let cos = Poly::var(cs)
@@ -179,7 +180,8 @@ impl Simplifier {
                 best = Some((cost, f));
             }
         }
-        best.map(|(_, f)| f).unwrap_or_else(|| Rc::new(Factored::Const(0.0)))
+        best.map(|(_, f)| f)
+            .unwrap_or_else(|| Rc::new(Factored::Const(0.0)))
     }
 }
 
@@ -195,7 +197,11 @@ pub fn numeric(poly: &Poly, symbols: &Symbols) -> NumPoly {
                 VarKind::Sin(a) | VarKind::Cos(a) => match symbols.angle(a).kind {
                     AngleKind::Constant { radians } => {
                         let (s, c) = radians.sin_cos();
-                        Some(if matches!(symbols.kind(v), VarKind::Sin(_)) { s } else { c })
+                        Some(if matches!(symbols.kind(v), VarKind::Sin(_)) {
+                            s
+                        } else {
+                            c
+                        })
                     }
                     _ => None,
                 },

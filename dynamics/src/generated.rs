@@ -48,3 +48,35 @@ mod models {
 }
 
 pub use models::*;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_built_elbow3r_is_the_golden_copy() {
+        // The build generated exactly the reviewed file (`dynamics-gen/tests/golden.rs`).
+        assert_eq!(
+            include_str!(concat!(env!("OUT_DIR"), "/elbow3r.rs")),
+            include_str!("../../dynamics-gen/tests/golden/elbow3r.rs")
+        );
+    }
+
+    #[test]
+    fn models_dispatch_by_name() {
+        struct Dof;
+        impl ModelVisitor for Dof {
+            type Output = usize;
+            fn visit<const N: usize, M: DynamicsModel<N>>(self, _model: &M) -> usize {
+                N
+            }
+        }
+        assert!(GENERATED_MODELS.contains(&"elbow3r"));
+        assert_eq!(with_generated("elbow3r", Dof), Ok(3));
+        let error = with_generated("nope", Dof).unwrap_err().to_string();
+        assert!(
+            error.contains("\"nope\"") && error.contains("elbow3r"),
+            "{error}"
+        );
+    }
+}

@@ -65,7 +65,8 @@ fn sin_cos_lanes<const L: usize>(x: [f64; L]) -> ([f64; L], [f64; L]) {
     let mut w = lanes(&|i| f[i] * PIO2_1T);
     let mut y = lanes(&|i| r[i] - w[i]);
     let exponent = |v: f64| ((v.to_bits() >> 52) & 0x7ff) as i64;
-    let cancels = |y: &[f64; L], limit: i64| (0..L).any(|i| exponent(x[i]) - exponent(y[i]) > limit);
+    let cancels =
+        |y: &[f64; L], limit: i64| (0..L).any(|i| exponent(x[i]) - exponent(y[i]) > limit);
     if cancels(&y, 16) {
         // x is close to a multiple of π/2: a second round, good to 118 bits, and a third
         // where even that cancels. Both are merely more precise, so all lanes take them.
@@ -139,8 +140,14 @@ mod tests {
         assert!(ulps(c, c_ref) <= 1, "cos({x:e}) = {c:e}, std {c_ref:e}");
         // The paired version, with a partner that does not need the extra reduction rounds.
         let ([s, _], [c, _]) = sin_cos2([x, 0.5]);
-        assert!(ulps(s, s_ref) <= 1, "sin_cos2: sin({x:e}) = {s:e}, std {s_ref:e}");
-        assert!(ulps(c, c_ref) <= 1, "sin_cos2: cos({x:e}) = {c:e}, std {c_ref:e}");
+        assert!(
+            ulps(s, s_ref) <= 1,
+            "sin_cos2: sin({x:e}) = {s:e}, std {s_ref:e}"
+        );
+        assert!(
+            ulps(c, c_ref) <= 1,
+            "sin_cos2: cos({x:e}) = {c:e}, std {c_ref:e}"
+        );
     }
 
     #[test]
@@ -152,7 +159,11 @@ mod tests {
         for _ in 0..200_000 {
             // Log-uniform magnitudes from 1e-300 to 1e12, both signs.
             let magnitude = 10f64.powf(rng.random_range(-300.0..12.0));
-            assert_close(if rng.random_bool(0.5) { magnitude } else { -magnitude });
+            assert_close(if rng.random_bool(0.5) {
+                magnitude
+            } else {
+                -magnitude
+            });
         }
     }
 

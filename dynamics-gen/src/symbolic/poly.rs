@@ -26,10 +26,7 @@ impl Monomial {
 
     /// The exponent of `v` (0 when absent).
     pub fn exponent(&self, v: Var) -> u32 {
-        self.0
-            .iter()
-            .find(|(w, _)| *w == v)
-            .map_or(0, |&(_, e)| e)
+        self.0.iter().find(|(w, _)| *w == v).map_or(0, |&(_, e)| e)
     }
 
     /// `self · other`.
@@ -217,11 +214,7 @@ impl Poly {
             return Poly::zero();
         }
         Poly {
-            terms: self
-                .terms
-                .iter()
-                .map(|(m, k)| (m.clone(), k * c))
-                .collect(),
+            terms: self.terms.iter().map(|(m, k)| (m.clone(), k * c)).collect(),
         }
     }
 
@@ -250,8 +243,11 @@ impl Poly {
     /// same angle until no sine has an exponent above 1 (the rule `pythagorean`).
     pub fn reduce(&self, symbols: &Symbols) -> Poly {
         let mut out = Poly::zero();
-        let mut pending: Vec<(Monomial, Rational)> =
-            self.terms.iter().map(|(m, c)| (m.clone(), c.clone())).collect();
+        let mut pending: Vec<(Monomial, Rational)> = self
+            .terms
+            .iter()
+            .map(|(m, c)| (m.clone(), c.clone()))
+            .collect();
         while let Some((m, c)) = pending.pop() {
             let square = m.0.iter().find_map(|&(v, e)| {
                 if e >= 2 {
@@ -292,12 +288,10 @@ impl Poly {
         for v in self.variables() {
             let inner = match symbols.kind(v) {
                 VarKind::Position(j) if j == joint => Poly::int(1),
-                VarKind::Sin(a) => {
-                    Poly::var(symbols.angle(a).cos).scale(&rational::int(symbols.angle_rate(a, joint)))
-                }
-                VarKind::Cos(a) => {
-                    Poly::var(symbols.angle(a).sin).scale(&rational::int(-symbols.angle_rate(a, joint)))
-                }
+                VarKind::Sin(a) => Poly::var(symbols.angle(a).cos)
+                    .scale(&rational::int(symbols.angle_rate(a, joint))),
+                VarKind::Cos(a) => Poly::var(symbols.angle(a).sin)
+                    .scale(&rational::int(-symbols.angle_rate(a, joint))),
                 VarKind::Position(_) | VarKind::Velocity(_) => continue,
             };
             out = out.add(&self.partial(v).mul_raw(&inner));
@@ -331,8 +325,9 @@ impl Poly {
         self.terms
             .iter()
             .map(|(m, c)| {
-                m.0.iter()
-                    .fold(rational::to_f64(c), |acc, &(v, e)| acc * value(v).powi(e as i32))
+                m.0.iter().fold(rational::to_f64(c), |acc, &(v, e)| {
+                    acc * value(v).powi(e as i32)
+                })
             })
             .sum()
     }
@@ -362,7 +357,11 @@ impl Poly {
             let mut mono = Monomial::one();
             for factor in body.split('*') {
                 let (base, exp) = match factor.split_once('^') {
-                    Some((b, e)) => (b, e.parse::<u32>().map_err(|_| format!("bad exponent in {factor:?}"))?),
+                    Some((b, e)) => (
+                        b,
+                        e.parse::<u32>()
+                            .map_err(|_| format!("bad exponent in {factor:?}"))?,
+                    ),
                     None => (factor, 1),
                 };
                 if let Some(v) = symbols.find(base) {
@@ -376,7 +375,10 @@ impl Poly {
                                 _ => return Err(format!("bad number {base:?}")),
                             }
                         }
-                        None => rational::int(base.parse::<i64>().map_err(|_| format!("unknown symbol {base:?}"))?),
+                        None => rational::int(
+                            base.parse::<i64>()
+                                .map_err(|_| format!("unknown symbol {base:?}"))?,
+                        ),
                     };
                     for _ in 0..exp {
                         coef *= value.clone();
@@ -390,7 +392,10 @@ impl Poly {
 
     /// Formats with the names of `symbols` (the inverse of [`Poly::parse`]).
     pub fn display<'a>(&'a self, symbols: &'a Symbols) -> impl fmt::Display + 'a {
-        DisplayPoly { poly: self, symbols }
+        DisplayPoly {
+            poly: self,
+            symbols,
+        }
     }
 }
 
@@ -405,7 +410,13 @@ impl fmt::Display for DisplayPoly<'_> {
             return write!(f, "0");
         }
         for (i, (m, c)) in self.poly.terms.iter().enumerate() {
-            let sign = if c.is_negative() { "-" } else if i > 0 { "+" } else { "" };
+            let sign = if c.is_negative() {
+                "-"
+            } else if i > 0 {
+                "+"
+            } else {
+                ""
+            };
             let magnitude = c.abs();
             let sep = if i > 0 { " " } else { "" };
             write!(f, "{sep}{sign}")?;
@@ -418,7 +429,11 @@ impl fmt::Display for DisplayPoly<'_> {
             }
             for &(v, e) in &m.0 {
                 let name = self.symbols.name(v);
-                factors.push(if e == 1 { name.to_owned() } else { format!("{name}^{e}") });
+                factors.push(if e == 1 {
+                    name.to_owned()
+                } else {
+                    format!("{name}^{e}")
+                });
             }
             write!(f, "{}", factors.join("*"))?;
         }

@@ -63,9 +63,16 @@ mod tests {
 
     #[test]
     fn many_digit_constants_stay_exact() {
+        // 1/3 prints as 0.3333333333333333 (16 digits): its fifth power needs 80 digits of
+        // denominator, far beyond i128, and stays exact.
         let third = from_f64(1.0 / 3.0).unwrap();
         let product = &third * &third * &third * &third * &third;
-        assert_eq!(to_f64(&product), (1.0f64 / 3.0).powi(5));
+        assert_eq!(*product.denom(), num_traits::pow(BigInt::from(10), 80));
+        approx::assert_relative_eq!(
+            to_f64(&product),
+            (1.0f64 / 3.0).powi(5),
+            max_relative = 1e-15
+        );
         assert_eq!(to_f64(&from_f64(0.1).unwrap()), 0.1);
     }
 }

@@ -1,0 +1,276 @@
+//! Shared by the integration tests: random DH chains, an interpreter of the lowered programs
+//! behind the `DynamicsModel` trait, and comparisons scaled to the size of each quantity.
+
+#![allow(dead_code, reason = "each test binary uses part of it")]
+
+use approx::assert_relative_eq;
+use dynamics::{DynamicsModel, Mcgt};
+use dynamics_gen::RobotDescription;
+use dynamics_gen::lower::{Function, FunctionKind};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// The Table 1 arm as the build sees it.
+pub fn elbow3r() -> RobotDescription {
+    RobotDescription::load(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../dynamics/robots/elbow3r.toml"
+    ))
+    .expect("elbow3r.toml is valid")
+}
+
+/// A random `n`-joint DH chain: revolute or prismatic joints, twists in {0, ±π/2}, two-digit
+/// lengths, a solid cylinder or a random diagonal tensor per link.
+pub fn random_chain_toml(rng: &mut ChaCha8Rng, n: usize) -> String {
+    let mut toml = String::from("gravity = [0.0, 0.0, -9.81]\n");
+    let length = |rng: &mut ChaCha8Rng| f64::from(rng.random_range(-60i32..=60)) / 100.0;
+    for _ in 0..n {
+        let alpha = ["0", "\"pi/2\"", "\"-pi/2\""][rng.random_range(0..3)];
+        let a = length(rng);
+        if rng.random_bool(0.7) {
+            toml += &format!(
+                "[[joint]]\nkind = \"revolute\"\na = {a}\nalpha = {alpha}\nd = {}\n",
+                length(rng)
+            );
+        } else {
+            let theta = ["0", "\"pi/2\"", "\"-pi/2\""][rng.random_range(0..3)];
+            toml += &format!(
+                "[[joint]]\nkind = \"prismatic\"\na = {a}\nalpha = {alpha}\ntheta = {theta}\noffset = {}\n",
+                length(rng)
+            );
+        }
+        let mass = f64::from(rng.random_range(5..=150)) / 10.0;
+        let com = [length(rng), length(rng), length(rng)];
+        toml += &format!(
+            "[joint.link]\nmass = {mass}\ncom = [{}, {}, {}]\n",
+            com[0], com[1], com[2]
+        );
+        if rng.random_bool(0.5) {
+            let axis = ["x", "y", "z"][rng.random_range(0..3)];
+            let l = f64::from(rng.random_range(10..=60)) / 100.0;
+            let r = f64::from(rng.random_range(2..=20)) / 100.0;
+            toml += &format!("cylinder = {{ length = {l}, radius = {r}, axis = \"{axis}\" }}\n");
+        } else {
+            // Principal moments that satisfy the triangle inequality.
+            let (i1, i2) = (
+                f64::from(rng.random_range(10..=100)) / 1000.0,
+                f64::from(rng.random_range(10..=100)) / 1000.0,
+            );
+            // |I₁ − I₂| < I₃ < I₁ + I₂, on a 1e-5 grid.
+            let (lo, hi) = (f64::abs(i1 - i2), i1 + i2);
+            let i3 =
+                ((lo + (hi - lo) * f64::from(rng.random_range(1..=9)) / 10.0) * 1e5).round() / 1e5;
+            toml += &format!("inertia = [[{i1}, 0.0, 0.0], [0.0, {i2}, 0.0], [0.0, 0.0, {i3}]]\n");
+        }
+    }
+    toml
+}
+
+/// A parsed random chain named `random{index}`.
+pub fn random_chain(seed: u64, n: usize) -> RobotDescription {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let toml = random_chain_toml(&mut rng, n);
+    RobotDescription::parse(
+        &format!("random{seed}"),
+        &toml,
+        &format!("random{seed}.toml"),
+    )
+    .unwrap_or_else(|e| panic!("random chain {seed} is valid: {e}\n{toml}"))
+}
+
+/// Seeded random states: q in [−2π, 2π] (prismatic joints in [−0.5, 0.5] m), q̇ in [−4, 4].
+pub fn states<const N: usize>(
+    robot: &RobotDescription,
+    seed: u64,
+    count: usize,
+) -> Vec<([f64; N], [f64; N])> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    (0..count)
+        .map(|_| {
+            let q = std::array::from_fn(|i| match robot.joints[i].kind {
+                dynamics_gen::JointKind::Revolute => {
+                    rng.random_range(-2.0 * std::f64::consts::PI..2.0 * std::f64::consts::PI)
+                }
+                dynamics_gen::JointKind::Prismatic => rng.random_range(-0.5..0.5),
+            });
+            let qd = std::array::from_fn(|_| rng.random_range(-4.0..4.0));
+            (q, qd)
+        })
+        .collect()
+}
+
+/// The lowered straight-line programs of a description, run by their interpreter: exactly the
+/// operations that would be emitted, behind the same trait as every other model.
+pub struct Interpreted<const N: usize> {
+    pipeline: dynamics_gen::Pipeline,
+}
+
+impl<const N: usize> Interpreted<N> {
+    /// Runs the generator's pipeline on `robot`.
+    pub fn new(robot: &RobotDescription) -> Self {
+        assert_eq!(robot.dof(), N);
+        Interpreted {
+            pipeline: dynamics_gen::pipeline(robot).expect("derivable"),
+        }
+    }
+
+    fn function(&self, kind: FunctionKind) -> &Function {
+        self.pipeline
+            .functions
+            .iter()
+            .find(|f| f.kind == kind)
+            .expect("every function is lowered")
+    }
+
+    fn run(&self, kind: FunctionKind, q: &[f64; N], qd: &[f64; N]) -> Vec<f64> {
+        self.function(kind)
+            .eval(&self.pipeline.simplifier.symbols, q, qd)
+    }
+}
+
+fn matrix<const N: usize>(values: &[f64]) -> [[f64; N]; N] {
+    std::array::from_fn(|i| std::array::from_fn(|j| values[i * N + j]))
+}
+
+impl<const N: usize> DynamicsModel<N> for Interpreted<N> {
+    fn mass_matrix(&self, q: &[f64; N]) -> [[f64; N]; N] {
+        matrix(&self.run(FunctionKind::MassMatrix, q, &[0.0; N]))
+    }
+    fn coriolis_matrix(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N] {
+        matrix(&self.run(FunctionKind::CoriolisMatrix, q, qd))
+    }
+    fn gravity(&self, q: &[f64; N]) -> [f64; N] {
+        self.run(FunctionKind::Gravity, q, &[0.0; N])
+            .try_into()
+            .expect("N values")
+    }
+    fn kinetic_energy(&self, q: &[f64; N], qd: &[f64; N]) -> f64 {
+        self.run(FunctionKind::KineticEnergy, q, qd)[0]
+    }
+    fn potential_energy(&self, q: &[f64; N]) -> f64 {
+        self.run(FunctionKind::PotentialEnergy, q, &[0.0; N])[0]
+    }
+    fn momentum(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+        self.run(FunctionKind::Momentum, q, qd)
+            .try_into()
+            .expect("N values")
+    }
+    fn beta(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+        self.run(FunctionKind::Beta, q, qd)
+            .try_into()
+            .expect("N values")
+    }
+    fn mcgt(&self, q: &[f64; N], qd: &[f64; N]) -> Mcgt<N> {
+        let v = self.run(FunctionKind::Mcgt, q, qd);
+        Mcgt {
+            m: matrix(&v[..N * N]),
+            c: matrix(&v[N * N..2 * N * N]),
+            g: v[2 * N * N..2 * N * N + N].try_into().expect("N values"),
+            t: v[2 * N * N + N],
+        }
+    }
+}
+
+/// Euclidean norm.
+pub fn norm(v: &[f64]) -> f64 {
+    v.iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// `a` equals `b` to a relative error of `tol`, measured against the size of the whole
+/// quantity (`scale`, at least 1e-300), so that entries that are zero compare sensibly.
+pub fn assert_close(what: &str, a: &[f64], b: &[f64], scale: f64, tol: f64) {
+    let scale = scale.max(1e-300);
+    for (i, (x, y)) in a.iter().zip(b).enumerate() {
+        assert!(x.is_finite(), "{what}[{i}] = {x}");
+        assert_relative_eq!(*x, *y, epsilon = tol * scale, max_relative = tol);
+        let _ = i;
+    }
+}
+
+/// `C q̇` and `Cᵀ q̇`.
+pub fn c_products<const N: usize>(c: &[[f64; N]; N], qd: &[f64; N]) -> ([f64; N], [f64; N]) {
+    (
+        std::array::from_fn(|i| (0..N).map(|j| c[i][j] * qd[j]).sum()),
+        std::array::from_fn(|j| (0..N).map(|i| c[i][j] * qd[i]).sum()),
+    )
+}
+
+/// Every quantity of `model` against `reference` on `states`, relative error ≤ `tol` (each
+/// quantity's scale is the reference's norm plus the products that make it up).
+pub fn compare_models<const N: usize>(
+    model: &impl DynamicsModel<N>,
+    reference: &impl DynamicsModel<N>,
+    states: &[([f64; N], [f64; N])],
+    tol: f64,
+) {
+    for (q, qd) in states {
+        let m = reference.mass_matrix(q);
+        let m_scale = norm(m.as_flattened());
+        let v_scale = norm(qd).max(1.0);
+        assert_close(
+            "M",
+            model.mass_matrix(q).as_flattened(),
+            m.as_flattened(),
+            m_scale,
+            tol,
+        );
+        let c = reference.coriolis_matrix(q, qd);
+        let (cqd, ctqd) = c_products(&c, qd);
+        let (gcqd, gctqd) = c_products(&model.coriolis_matrix(q, qd), qd);
+        // C is linear in q̇ and its entries carry derivatives of M: scale ‖M‖‖q̇‖² per metre.
+        let c_scale = m_scale * v_scale * v_scale;
+        assert_close("C q̇", &gcqd, &cqd, c_scale, tol);
+        assert_close("Cᵀ q̇", &gctqd, &ctqd, c_scale, tol);
+        let g = reference.gravity(q);
+        let g_scale = norm(&g).max(reference.potential_energy(q).abs()).max(1.0);
+        assert_close("g", &model.gravity(q), &g, g_scale, tol);
+        let t = reference.kinetic_energy(q, qd);
+        assert_close(
+            "T",
+            &[model.kinetic_energy(q, qd)],
+            &[t],
+            m_scale * v_scale * v_scale,
+            tol,
+        );
+        let u = reference.potential_energy(q);
+        assert_close("U", &[model.potential_energy(q)], &[u], g_scale, tol);
+        let p = reference.momentum(q, qd);
+        assert_close("p", &model.momentum(q, qd), &p, m_scale * v_scale, tol);
+        let beta = reference.beta(q, qd);
+        assert_close("β", &model.beta(q, qd), &beta, g_scale + c_scale, tol);
+        let fused = model.mcgt(q, qd);
+        assert_close(
+            "mcgt.m",
+            fused.m.as_flattened(),
+            m.as_flattened(),
+            m_scale,
+            tol,
+        );
+        let (fcqd, fctqd) = c_products(&fused.c, qd);
+        assert_close("mcgt C q̇", &fcqd, &cqd, c_scale, tol);
+        assert_close("mcgt Cᵀ q̇", &fctqd, &ctqd, c_scale, tol);
+        assert_close("mcgt.g", &fused.g, &g, g_scale, tol);
+        assert_close("mcgt.t", &[fused.t], &[t], m_scale * v_scale * v_scale, tol);
+    }
+}
+
+/// Ṁ = C + Cᵀ, Ṁ by central differences along q̇ (paper eq. 4).
+pub fn assert_skew_property<const N: usize>(
+    model: &impl DynamicsModel<N>,
+    states: &[([f64; N], [f64; N])],
+) {
+    let h = 1e-6;
+    for (q, qd) in states {
+        let plus: [f64; N] = std::array::from_fn(|i| q[i] + h * qd[i]);
+        let minus: [f64; N] = std::array::from_fn(|i| q[i] - h * qd[i]);
+        let (mp, mm) = (model.mass_matrix(&plus), model.mass_matrix(&minus));
+        let c = model.coriolis_matrix(q, qd);
+        let scale = norm(model.mass_matrix(q).as_flattened()) * norm(qd).max(1.0);
+        for i in 0..N {
+            for j in 0..N {
+                let m_dot = (mp[i][j] - mm[i][j]) / (2.0 * h);
+                assert_relative_eq!(m_dot, c[i][j] + c[j][i], epsilon = 1e-7 * scale);
+            }
+        }
+    }
+}

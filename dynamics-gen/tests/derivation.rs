@@ -1,0 +1,96 @@
+//! Exact properties of the derivation, checked on the polynomials themselves.
+
+mod common;
+
+use dynamics_gen::derive::{Derived, derive};
+use dynamics_gen::symbolic::rational::ratio;
+use dynamics_gen::symbolic::{Poly, VarKind};
+
+fn velocity(d: &Derived, k: usize) -> Poly {
+    Poly::var(
+        d.symbols
+            .find(&format!("qd{}", k + 1))
+            .expect("velocity variable"),
+    )
+}
+
+/// Ṁ − C − Cᵀ, with Ṁ = Σ_k ∂M/∂q_k q̇_k, is exactly the zero polynomial (paper eq. 4).
+fn assert_skew_identity(d: &Derived) {
+    for i in 0..d.n {
+        for j in 0..d.n {
+            let m_dot = (0..d.n).fold(Poly::zero(), |acc, k| {
+                acc.add(
+                    &d.M[i][j]
+                        .d_dq(k, &d.symbols)
+                        .mul(&velocity(d, k), &d.symbols),
+                )
+            });
+            let residual = m_dot.sub(&d.C[i][j]).sub(&d.C[j][i]);
+            assert!(
+                residual.is_zero(),
+                "Ṁ − C − Cᵀ [{i}][{j}] = {}",
+                residual.display(&d.symbols)
+            );
+        }
+    }
+}
+
+#[test]
+fn m_dot_equals_c_plus_c_transpose_exactly() {
+    assert_skew_identity(&derive(&common::elbow3r()).expect("derivable"));
+    for seed in 100..106 {
+        let n = if seed % 2 == 0 { 3 } else { 4 };
+        assert_skew_identity(&derive(&common::random_chain(seed, n)).expect("derivable"));
+    }
+}
+
+#[test]
+fn kinetic_energy_and_momentum_follow_from_m() {
+    let d = derive(&common::random_chain(300, 4)).expect("derivable");
+    let mut twice_t = Poly::zero();
+    for i in 0..d.n {
+        twice_t = twice_t.add(&d.p[i].mul(&velocity(&d, i), &d.symbols));
+        let p = (0..d.n).fold(Poly::zero(), |acc, j| {
+            acc.add(&d.M[i][j].mul(&velocity(&d, j), &d.symbols))
+        });
+        assert_eq!(p, d.p[i]);
+    }
+    assert_eq!(twice_t.scale(&ratio(1, 2)), d.T);
+}
+
+#[test]
+fn elbow3r_folds_exactly() {
+    // π/2 twists give exact 0 and 1: M at q = 0 is the exact fractions of DESIGN §2, the
+    // entries coupling joint 1 with the others vanish identically, g₁ is 0, and q₁ occurs
+    // nowhere (a vertical first axis).
+    let d = derive(&common::elbow3r()).expect("derivable");
+    let at_rest = |p: &Poly| {
+        let mut value = Poly::zero();
+        for (m, c) in p.terms() {
+            let zero =
+                m.0.iter()
+                    .any(|&(v, _)| matches!(d.symbols.kind(v), VarKind::Sin(_)));
+            if !zero {
+                value.add_term(Default::default(), c.clone());
+            }
+        }
+        value.as_constant().expect("constant")
+    };
+    assert_eq!(at_rest(&d.M[0][0]), ratio(59, 16));
+    assert_eq!(at_rest(&d.M[1][1]), ratio(271, 80));
+    assert_eq!(at_rest(&d.M[1][2]), ratio(187, 240));
+    assert_eq!(at_rest(&d.M[2][2]), ratio(67, 240));
+    assert!(d.M[0][1].is_zero() && d.M[0][2].is_zero());
+    assert!(d.g[0].is_zero());
+    assert_eq!(at_rest(&d.g[1]), ratio(5886, 100));
+    let q1 = [d.symbols.find("s1").unwrap(), d.symbols.find("c1").unwrap()];
+    for p in
+        d.M.iter()
+            .flatten()
+            .chain(d.C.iter().flatten())
+            .chain(&d.g)
+            .chain([&d.T, &d.U])
+    {
+        assert!(q1.iter().all(|&v| !p.contains(v)));
+    }
+}

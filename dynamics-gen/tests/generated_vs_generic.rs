@@ -1,0 +1,173 @@
+//! The generated closed forms against the generic Newton–Euler path (`dynamics`): the compiled
+//! `Elbow3R`, and the lowered programs of a planar 2R and of seeded random 3–4 joint chains run
+//! by their interpreter. M, C q̇, Cᵀ q̇, g, T, U, p and β agree to a relative error of 1e-12.
+
+mod common;
+
+use common::{Interpreted, compare_models, random_chain, states};
+use dynamics::{DynamicsModel, Elbow3R, NewtonEuler};
+use dynamics_gen::RobotDescription;
+
+const TOL: f64 = 1e-12;
+
+#[test]
+fn compiled_elbow3r_matches_newton_euler_on_10000_states() {
+    let robot = common::elbow3r();
+    let generic = NewtonEuler::<3>::new(&robot).expect("3 joints");
+    compare_models(&Elbow3R, &generic, &states::<3>(&robot, 1, 10_000), TOL);
+}
+
+#[test]
+fn interpreted_elbow3r_matches_the_compiled_one() {
+    let robot = common::elbow3r();
+    // Same operations; only `std`'s sin_cos in the interpreter differs (≤ 1 ulp).
+    compare_models(
+        &Interpreted::<3>::new(&robot),
+        &Elbow3R,
+        &states::<3>(&robot, 2, 2_000),
+        1e-14,
+    );
+}
+
+#[test]
+fn elbow3r_sanity_values_at_rest() {
+    // DESIGN §2.
+    let m = Elbow3R.mass_matrix(&[0.0; 3]);
+    let expected = [
+        [3.6875, 0.0, 0.0],
+        [0.0, 3.3875, 0.779_166_666_666_666_7],
+        [0.0, 0.779_166_666_666_666_7, 0.279_166_666_666_666_7],
+    ];
+    for (row, want) in m.iter().zip(&expected) {
+        for (x, y) in row.iter().zip(want) {
+            approx::assert_relative_eq!(*x, *y, epsilon = 1e-15);
+        }
+    }
+    let g = Elbow3R.gravity(&[0.0; 3]);
+    for (x, y) in g.iter().zip([0.0, 58.86, 9.81]) {
+        approx::assert_relative_eq!(*x, y, epsilon = 1e-13);
+    }
+}
+
+#[test]
+fn planar_2r_matches_newton_euler() {
+    let robot = RobotDescription::parse(
+        "planar2r",
+        r#"
+gravity = [0.0, -9.81, 0.0]
+[[joint]]
+kind = "revolute"
+a = 0.7
+alpha = 0
+d = 0.0
+[joint.link]
+mass = 3.5
+com = [-0.35, 0.0, 0.0]
+cylinder = { length = 0.7, radius = 0.05, axis = "x" }
+[[joint]]
+kind = "revolute"
+a = 0.45
+alpha = 0
+d = 0.0
+[joint.link]
+mass = 1.25
+com = [-0.2, 0.01, 0.0]
+inertia = [[0.002, 0.0, 0.0], [0.0, 0.03, 0.0], [0.0, 0.0, 0.031]]
+"#,
+        "planar2r.toml",
+    )
+    .expect("valid");
+    let generic = NewtonEuler::<2>::new(&robot).expect("2 joints");
+    compare_models(
+        &Interpreted::<2>::new(&robot),
+        &generic,
+        &states::<2>(&robot, 3, 10_000),
+        TOL,
+    );
+}
+
+fn random_chains_match<const N: usize>(seeds: std::ops::Range<u64>) {
+    let robots: Vec<RobotDescription> = seeds.clone().map(|seed| random_chain(seed, N)).collect();
+    // The seeds are chosen so that the set mixes joint kinds and twists.
+    let joints = || robots.iter().flat_map(|r| &r.joints);
+    assert!(joints().any(|j| j.kind == dynamics_gen::JointKind::Prismatic));
+    assert!(joints().any(|j| j.kind == dynamics_gen::JointKind::Revolute));
+    for quarter_turns in [-1, 0, 1] {
+        assert!(joints().any(|j| j.alpha.quarter_turns() == Some(quarter_turns)));
+    }
+    for (seed, robot) in seeds.zip(&robots) {
+        let generic = NewtonEuler::<N>::new(robot).expect("N joints");
+        compare_models(
+            &Interpreted::<N>::new(robot),
+            &generic,
+            &states::<N>(robot, seed, 10_000),
+            TOL,
+        );
+    }
+}
+
+#[test]
+fn random_3_joint_chains_match_newton_euler() {
+    random_chains_match::<3>(100..103);
+}
+
+#[test]
+fn random_4_joint_chains_match_newton_euler() {
+    random_chains_match::<4>(200..203);
+}
+
+#[test]
+fn inexact_twists_and_offsets_match_newton_euler() {
+    // Constant angles that are not multiples of π/2 take the symbolic-constant path.
+    let robot = RobotDescription::parse(
+        "skewed",
+        r#"
+gravity = [0.3, 0.0, -9.81]
+[[joint]]
+kind = "revolute"
+a = 0.1
+alpha = 0.3
+d = 0.4
+offset = 0.25
+[joint.link]
+mass = 4.0
+com = [0.0, -0.1, 0.05]
+cylinder = { length = 0.3, radius = 0.05, axis = "z" }
+[[joint]]
+kind = "prismatic"
+a = 0.2
+alpha = "pi/3"
+theta = 0.7
+offset = 0.1
+[joint.link]
+mass = 2.0
+com = [0.0, 0.0, -0.1]
+inertia = [[0.02, 0.001, 0.0], [0.001, 0.03, 0.0], [0.0, 0.0, 0.04]]
+[[joint]]
+kind = "revolute"
+a = 0.3
+alpha = "-pi/2"
+d = 0.0
+offset = "pi/2"
+[joint.link]
+mass = 1.0
+com = [-0.15, 0.0, 0.0]
+cylinder = { length = 0.3, radius = 0.03, axis = "x" }
+"#,
+        "skewed.toml",
+    )
+    .expect("valid");
+    let generic = NewtonEuler::<3>::new(&robot).expect("3 joints");
+    compare_models(
+        &Interpreted::<3>::new(&robot),
+        &generic,
+        &states::<3>(&robot, 4, 10_000),
+        TOL,
+    );
+}
+
+#[test]
+fn compiled_elbow3r_satisfies_m_dot_equals_c_plus_c_transpose() {
+    let robot = common::elbow3r();
+    common::assert_skew_property(&Elbow3R, &states::<3>(&robot, 5, 2_000));
+}
