@@ -1,2 +1,14 @@
 //! `detector`: sensorless collision detection with the energy residual σ (paper eq. 11), the
 //! momentum residual r (eq. 15) and a reduced-order velocity observer (eq. 19).
+#![warn(missing_docs)]
+
+pub mod control;
+pub mod cycle;
+pub mod detection;
+pub mod estimate;
+pub mod linalg;
+pub mod residual;
+pub mod simulation;
+
+#[cfg(test)]
+mod test_model;

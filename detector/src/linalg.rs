@@ -1,0 +1,110 @@
+//! Fixed-size linear algebra for the per-cycle paths: a Cholesky solve with M(q) and the small
+//! vector helpers the residuals, the observer and the controller share. Nothing here allocates.
+
+/// Why a Cholesky factorization failed.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("matrix is not positive definite (pivot {pivot} = {value})")]
+pub struct NotPositiveDefinite {
+    /// Index of the first non-positive (or non-finite) pivot.
+    pub pivot: usize,
+    /// The value of that pivot before its square root.
+    pub value: f64,
+}
+
+/// Solves `a · x = b` for a symmetric positive definite `a` (only its lower triangle is read)
+/// by the Cholesky factorization a = L Lᵀ.
+pub fn cholesky_solve<const N: usize>(
+    a: &[[f64; N]; N],
+    b: &[f64; N],
+) -> Result<[f64; N], NotPositiveDefinite> {
+    let mut l = [[0.0; N]; N];
+    for j in 0..N {
+        let pivot = a[j][j] - dot_prefix(&l[j], &l[j], j);
+        // A NaN pivot is not finite, so it is rejected too.
+        if !pivot.is_finite() || pivot <= 0.0 {
+            return Err(NotPositiveDefinite {
+                pivot: j,
+                value: pivot,
+            });
+        }
+        l[j][j] = pivot.sqrt();
+        for i in j + 1..N {
+            let sum = a[i][j] - dot_prefix(&l[i], &l[j], j);
+            l[i][j] = sum / l[j][j];
+        }
+    }
+    // Forward substitution L y = b, then back substitution Lᵀ x = y.
+    let mut x = *b;
+    for i in 0..N {
+        x[i] = (x[i] - dot_prefix(&l[i], &x, i)) / l[i][i];
+    }
+    for i in (0..N).rev() {
+        let later: f64 = (i + 1..N).map(|k| l[k][i] * x[k]).sum();
+        x[i] = (x[i] - later) / l[i][i];
+    }
+    Ok(x)
+}
+
+/// Σ_{k<len} x_k y_k.
+fn dot_prefix<const N: usize>(x: &[f64; N], y: &[f64; N], len: usize) -> f64 {
+    x[..len].iter().zip(&y[..len]).map(|(x, y)| x * y).sum()
+}
+
+/// Dot product xᵀy.
+pub fn dot<const N: usize>(x: &[f64; N], y: &[f64; N]) -> f64 {
+    x.iter().zip(y).map(|(x, y)| x * y).sum()
+}
+
+/// `a · x` for a square matrix stored by rows.
+pub fn mat_vec<const N: usize>(a: &[[f64; N]; N], x: &[f64; N]) -> [f64; N] {
+    std::array::from_fn(|i| dot(&a[i], x))
+}
+
+/// `aᵀ · x` for a square matrix stored by rows.
+pub fn mat_t_vec<const N: usize>(a: &[[f64; N]; N], x: &[f64; N]) -> [f64; N] {
+    std::array::from_fn(|j| (0..N).map(|i| a[i][j] * x[i]).sum())
+}
+
+/// Euclidean norm ‖x‖.
+pub fn norm<const N: usize>(x: &[f64; N]) -> f64 {
+    dot(x, x).sqrt()
+}
+
+/// Whether every entry is finite.
+pub fn all_finite<const N: usize>(x: &[f64; N]) -> bool {
+    x.iter().all(|v| v.is_finite())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn cholesky_solve_inverts_a_spd_matrix() {
+        let a = [[4.0, 1.0, 0.5], [1.0, 3.0, 0.2], [0.5, 0.2, 2.0]];
+        let x_true = [1.0, -2.0, 0.5];
+        let b = mat_vec(&a, &x_true);
+        let x = cholesky_solve(&a, &b).unwrap();
+        for (x, x_true) in x.iter().zip(x_true) {
+            assert_relative_eq!(*x, x_true, epsilon = 1e-13);
+        }
+    }
+
+    #[test]
+    fn cholesky_solve_rejects_indefinite_and_nan() {
+        let indefinite = [[1.0, 2.0], [2.0, 1.0]];
+        assert_eq!(
+            cholesky_solve(&indefinite, &[1.0, 1.0]).unwrap_err().pivot,
+            1
+        );
+        let nan = [[f64::NAN, 0.0], [0.0, 1.0]];
+        assert_eq!(cholesky_solve(&nan, &[1.0, 1.0]).unwrap_err().pivot, 0);
+    }
+
+    #[test]
+    fn transpose_product_matches_definition() {
+        let a = [[1.0, 2.0], [3.0, 4.0]];
+        assert_eq!(mat_t_vec(&a, &[1.0, 1.0]), [4.0, 6.0]);
+    }
+}

@@ -1,0 +1,205 @@
+//! Ground truth and the sampled loop (the paper's Fig. 1): a continuous-time plant integrated
+//! by RK4, and the digital detector cycle running at a fixed sample rate with a zero-order
+//! hold on the commanded torque.
+//!
+//! At each sample t_k = k/f_s the encoders give q(t_k); the cycle estimates q̇̂, updates r and
+//! σ, and commands τ_m,k, which the plant then receives unchanged over [t_k, t_{k+1}].
+
+pub mod force;
+pub mod plant;
+
+pub use force::{AppliedForce, ForceError, ForceSchedule, ForceShape, Side};
+pub use plant::{ContactPoint, Plant, State};
+
+use crate::control::Reference;
+use crate::cycle::DetectorCycle;
+use crate::estimate::{Measurement, VelocityEstimator};
+use crate::linalg::{all_finite, dot, norm};
+use dynamics::DynamicsModel;
+
+/// A joint speed ‖q̇‖ [rad/s] above which a run is declared diverged: far beyond any motion
+/// of a real arm, so reaching it means the closed loop went unstable.
+pub const DIVERGENCE_SPEED: f64 = 1.0e3;
+
+/// The timing of a sampled run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Timing {
+    /// Controller sample rate f_s [Hz].
+    pub sample_rate_hz: f64,
+    /// RK4 steps of the plant per sample interval.
+    pub plant_substeps: u32,
+    /// Duration of the run [s]; the last sample is the last one at or before it.
+    pub duration: f64,
+}
+
+impl Timing {
+    /// The sample interval Δt = 1/f_s [s].
+    pub fn dt(&self) -> f64 {
+        1.0 / self.sample_rate_hz
+    }
+
+    /// The number of sample intervals in the run.
+    pub fn intervals(&self) -> usize {
+        // Exact for the scenario values (13 s at 1 kHz is 13000), robust to their rounding.
+        (self.duration * self.sample_rate_hz + 1e-9).floor() as usize
+    }
+
+    /// The instant of sample `k` [s], computed as k/f_s so that it lands exactly on times
+    /// written in a scenario.
+    pub fn time(&self, k: usize) -> f64 {
+        k as f64 / self.sample_rate_hz
+    }
+}
+
+/// Everything recorded at one sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Row<const N: usize> {
+    /// Time [s].
+    pub t: f64,
+    /// True joint positions [rad].
+    pub q: [f64; N],
+    /// True joint velocities [rad/s].
+    pub qd: [f64; N],
+    /// Estimated joint velocities [rad/s].
+    pub qd_hat: [f64; N],
+    /// Desired joint positions [rad].
+    pub q_d: [f64; N],
+    /// Commanded torque [N·m], held until the next sample.
+    pub tau_m: [f64; N],
+    /// External joint torque Jᵀ f_ext [N·m].
+    pub tau_ext: [f64; N],
+    /// External force at the end effector [N], base frame.
+    pub f_ext: [f64; 3],
+    /// End-effector position [m], base frame.
+    pub p_ee: [f64; 3],
+    /// Energy residual σ [W].
+    pub sigma: f64,
+    /// External power P_ext = q̇ᵀ τ_ext [W].
+    pub p_ext: f64,
+    /// Momentum residual r [N·m].
+    pub r: [f64; N],
+    /// Collision signal Π(σ) (eq. 25).
+    pub collision: bool,
+}
+
+/// Why a run stopped.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SimulationError {
+    /// The state or an output became non-finite or absurdly fast.
+    #[error("simulation diverged at t = {time:.4} s: {what}")]
+    Diverged {
+        /// When it was noticed [s].
+        time: f64,
+        /// What was found.
+        what: String,
+    },
+    /// The desired motion could not be mapped to joint space.
+    #[error("desired motion undefined at t = {time:.4} s: {message}")]
+    Reference {
+        /// When [s].
+        time: f64,
+        /// The trajectory's error message.
+        message: String,
+    },
+    /// The timing is not usable.
+    #[error("invalid timing: {0}")]
+    Timing(String),
+}
+
+/// Runs the sampled loop from the plant's current state for `timing.duration`, the cycle
+/// tracking `reference(t)`, and returns one [`Row`] per sample (t = 0 included). Stops with an
+/// error naming the time at the first non-finite or diverging value: no row it returns holds
+/// a NaN.
+pub fn simulate<P, K, M, E, R, Error, const N: usize>(
+    plant: &mut Plant<P, K, N>,
+    cycle: &mut DetectorCycle<M, E, N>,
+    forces: &ForceSchedule,
+    mut reference: R,
+    timing: &Timing,
+) -> Result<Vec<Row<N>>, SimulationError>
+where
+    P: DynamicsModel<N>,
+    K: ContactPoint<N>,
+    M: DynamicsModel<N>,
+    E: VelocityEstimator<N>,
+    R: FnMut(f64) -> Result<Reference<N>, Error>,
+    Error: std::fmt::Display,
+{
+    if !(timing.sample_rate_hz.is_finite() && timing.sample_rate_hz > 0.0) {
+        return Err(SimulationError::Timing(format!(
+            "sample rate {} Hz must be positive and finite",
+            timing.sample_rate_hz
+        )));
+    }
+    if !(timing.duration.is_finite() && timing.duration >= 0.0) || timing.plant_substeps == 0 {
+        return Err(SimulationError::Timing(format!(
+            "duration {} s must be finite and ≥ 0, plant substeps {} ≥ 1",
+            timing.duration, timing.plant_substeps
+        )));
+    }
+    let dt = timing.dt();
+    let intervals = timing.intervals();
+    let mut rows = Vec::with_capacity(intervals + 1);
+    cycle.reset();
+    for k in 0..=intervals {
+        let t = timing.time(k);
+        let diverged = |what: String| SimulationError::Diverged { time: t, what };
+        let state = *plant.state();
+        if !all_finite(&state.q) || !all_finite(&state.qd) || norm(&state.qd) > DIVERGENCE_SPEED {
+            return Err(diverged(format!(
+                "plant state q = {:?} rad, q̇ = {:?} rad/s (‖q̇‖ limit {DIVERGENCE_SPEED} rad/s)",
+                state.q, state.qd
+            )));
+        }
+        let desired = reference(t).map_err(|error| SimulationError::Reference {
+            time: t,
+            message: error.to_string(),
+        })?;
+        let measurement = Measurement {
+            q: state.q,
+            qd_true: state.qd,
+        };
+        let output = cycle
+            .step(&measurement, &desired, dt)
+            .map_err(|error| diverged(format!("nominal inertia matrix: {error}")))?;
+        if !all_finite(&output.qd_hat)
+            || !all_finite(&output.tau_m)
+            || !all_finite(&output.r)
+            || !output.sigma.is_finite()
+        {
+            return Err(diverged(format!(
+                "detector outputs q̇̂ = {:?}, τ_m = {:?}, r = {:?}, σ = {}",
+                output.qd_hat, output.tau_m, output.r, output.sigma
+            )));
+        }
+        let f_ext = forces.at(t, Side::After);
+        let tau_ext = plant.contact().joint_torque(&state.q, &f_ext);
+        rows.push(Row {
+            t,
+            q: state.q,
+            qd: state.qd,
+            qd_hat: output.qd_hat,
+            q_d: desired.q,
+            tau_m: output.tau_m,
+            tau_ext,
+            f_ext,
+            p_ee: plant.contact().position(&state.q),
+            sigma: output.sigma,
+            p_ext: dot(&state.qd, &tau_ext),
+            r: output.r,
+            collision: output.collision,
+        });
+        if k < intervals {
+            plant
+                .advance(
+                    forces,
+                    &output.tau_m,
+                    t,
+                    timing.time(k + 1),
+                    timing.plant_substeps,
+                )
+                .map_err(|error| diverged(format!("true inertia matrix: {error}")))?;
+        }
+    }
+    Ok(rows)
+}

@@ -1,0 +1,150 @@
+//! The ground-truth robot: the *true* dynamics model (which may differ from the controller's
+//! nominal one, e.g. +5 % link masses) driven by the held commanded torque and the external
+//! force at the contact point, τ_ext = Jᵀ(q) f_ext (paper eq. 6 with no moment), integrated
+//! by RK4 with forward dynamics q̈ = M⁻¹(τ_m + τ_ext − C q̇ − g) through a Cholesky solve.
+#![allow(non_snake_case)]
+
+use super::force::{ForceSchedule, Side};
+use crate::linalg::{NotPositiveDefinite, cholesky_solve, mat_vec};
+use dynamics::DynamicsModel;
+
+/// Where an external force acts on the arm: the contact point's position and its linear
+/// velocity Jacobian, both in the base frame.
+pub trait ContactPoint<const N: usize> {
+    /// Position of the contact point [m] in the base frame.
+    fn position(&self, q: &[f64; N]) -> [f64; 3];
+
+    /// Linear velocity Jacobian J(q) [m/rad] in the base frame: ṗ = J q̇.
+    fn jacobian(&self, q: &[f64; N]) -> [[f64; N]; 3];
+
+    /// The joint torque τ = Jᵀ(q) f [N·m] of a force `f` [N] in the base frame.
+    fn joint_torque(&self, q: &[f64; N], f: &[f64; 3]) -> [f64; N] {
+        if f.iter().all(|&f| f == 0.0) {
+            return [0.0; N];
+        }
+        let j = self.jacobian(q);
+        std::array::from_fn(|i| (0..3).map(|row| j[row][i] * f[row]).sum())
+    }
+}
+
+/// Joint positions [rad] and velocities [rad/s] of the plant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct State<const N: usize> {
+    /// q [rad].
+    pub q: [f64; N],
+    /// q̇ [rad/s].
+    pub qd: [f64; N],
+}
+
+/// The true robot: its model, where forces act, and its state.
+#[derive(Debug, Clone)]
+pub struct Plant<P, K, const N: usize> {
+    model: P,
+    contact: K,
+    state: State<N>,
+}
+
+impl<P: DynamicsModel<N>, K: ContactPoint<N>, const N: usize> Plant<P, K, N> {
+    /// A plant at `initial` with the true `model` and forces acting at `contact`.
+    pub fn new(model: P, contact: K, initial: State<N>) -> Self {
+        Plant {
+            model,
+            contact,
+            state: initial,
+        }
+    }
+
+    /// The current state.
+    pub fn state(&self) -> &State<N> {
+        &self.state
+    }
+
+    /// The contact point's kinematics.
+    pub fn contact(&self) -> &K {
+        &self.contact
+    }
+
+    /// The external joint torque τ_ext = Jᵀ f_ext [N·m] at the current state and `t` [s].
+    pub fn external_torque(&self, forces: &ForceSchedule, t: f64, side: Side) -> [f64; N] {
+        self.contact
+            .joint_torque(&self.state.q, &forces.at(t, side))
+    }
+
+    /// q̈ [rad/s²] = M⁻¹(τ_m + Jᵀ f − C q̇ − g) at `state` with the force `f` [N].
+    fn acceleration(
+        &self,
+        state: &State<N>,
+        tau_m: &[f64; N],
+        f: &[f64; 3],
+    ) -> Result<[f64; N], NotPositiveDefinite> {
+        let M = self.model.mass_matrix(&state.q);
+        let coriolis = mat_vec(&self.model.coriolis_matrix(&state.q, &state.qd), &state.qd);
+        let g = self.model.gravity(&state.q);
+        let tau_ext = self.contact.joint_torque(&state.q, f);
+        let rhs: [f64; N] = std::array::from_fn(|i| tau_m[i] + tau_ext[i] - coriolis[i] - g[i]);
+        cholesky_solve(&M, &rhs)
+    }
+
+    /// Advances the state over [t0, t0 + h] with the constant `tau_m` by one classical RK4
+    /// step. The force is evaluated as its right limit at t0 and its left limit at t0 + h, so a
+    /// force switching exactly at a step boundary is integrated exactly; callers split steps at
+    /// switching instants inside them (see [`ForceSchedule::breakpoint_within`]).
+    pub fn rk4_step(
+        &mut self,
+        forces: &ForceSchedule,
+        tau_m: &[f64; N],
+        t0: f64,
+        h: f64,
+    ) -> Result<(), NotPositiveDefinite> {
+        let s0 = self.state;
+        let f_start = forces.at(t0, Side::After);
+        let f_middle = forces.at(t0 + 0.5 * h, Side::After);
+        let f_end = forces.at(t0 + h, Side::Before);
+        let shifted = |by: f64, k: &State<N>| State {
+            q: std::array::from_fn(|i| s0.q[i] + by * k.q[i]),
+            qd: std::array::from_fn(|i| s0.qd[i] + by * k.qd[i]),
+        };
+        let derivative = |s: &State<N>, f: &[f64; 3]| -> Result<State<N>, NotPositiveDefinite> {
+            Ok(State {
+                q: s.qd,
+                qd: self.acceleration(s, tau_m, f)?,
+            })
+        };
+        let k1 = derivative(&s0, &f_start)?;
+        let k2 = derivative(&shifted(0.5 * h, &k1), &f_middle)?;
+        let k3 = derivative(&shifted(0.5 * h, &k2), &f_middle)?;
+        let k4 = derivative(&shifted(h, &k3), &f_end)?;
+        let combine = |a: [f64; N], b: [f64; N], c: [f64; N], d: [f64; N], x: [f64; N]| {
+            std::array::from_fn(|i| x[i] + h / 6.0 * (a[i] + 2.0 * b[i] + 2.0 * c[i] + d[i]))
+        };
+        self.state = State {
+            q: combine(k1.q, k2.q, k3.q, k4.q, s0.q),
+            qd: combine(k1.qd, k2.qd, k3.qd, k4.qd, s0.qd),
+        };
+        Ok(())
+    }
+
+    /// Advances the state over one sample interval [t0, t1] with the held `tau_m` by
+    /// `substeps` equal RK4 steps, each split at any instant inside it where a force switches.
+    pub fn advance(
+        &mut self,
+        forces: &ForceSchedule,
+        tau_m: &[f64; N],
+        t0: f64,
+        t1: f64,
+        substeps: u32,
+    ) -> Result<(), NotPositiveDefinite> {
+        let n = f64::from(substeps.max(1));
+        for j in 0..substeps.max(1) {
+            let a = t0 + (t1 - t0) * f64::from(j) / n;
+            let b = t0 + (t1 - t0) * f64::from(j + 1) / n;
+            let mut start = a;
+            while let Some(switch) = forces.breakpoint_within(start, b) {
+                self.rk4_step(forces, tau_m, start, switch - start)?;
+                start = switch;
+            }
+            self.rk4_step(forces, tau_m, start, b - start)?;
+        }
+        Ok(())
+    }
+}
