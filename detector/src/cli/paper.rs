@@ -1,11 +1,57 @@
 //! `detector paper`: every experiment of the paper, and the report.
 
+use anyhow::Context as _;
+use detector::experiment::{ModelChoice, Setup};
+use detector::report::paper::{PAPER, row_cells, text_table};
+use detector::report::{StagedFiles, stage, stage_run};
+use detector::scenario::Scenario;
+use std::path::PathBuf;
+
 /// Arguments of `detector paper`.
 #[derive(Debug, clap::Args)]
-pub struct PaperArgs {}
+#[command(after_help = "Runs the five variants of the paper's §5 (ideal × {observer, finite \
+differences}, +5 % mass × {observer, finite differences}, compliant × observer) on the built-in \
+scenarios, writes each run's outputs (as `detector run`) into DIR/VARIANT/, writes DIR/report.md \
+with the figures and the detection table, the project's result beside the paper's cell by cell, \
+and prints that table. Nothing is written if a run fails.")]
+pub struct PaperArgs {
+    /// Output folder.
+    #[arg(long, value_name = "DIR", default_value = "out/paper")]
+    pub out: PathBuf,
+    /// Dynamics model of the controller, observer, residuals and plant.
+    #[arg(long, default_value = ModelChoice::DEFAULT.name(), value_parser = ModelChoice::NAMES)]
+    pub model: String,
+}
 
 /// Runs `detector paper`.
-pub fn run(_args: PaperArgs) -> anyhow::Result<()> {
-    println!("detector paper: the experiments are not implemented yet");
+pub fn run(args: PaperArgs) -> anyhow::Result<()> {
+    let setup = Setup::new(args.model.parse()?)?;
+    let mut outcomes = Vec::with_capacity(PAPER.len());
+    for row in &PAPER {
+        let scenario = Scenario::load(row.variant.scenario)?;
+        outcomes.push((row, setup.run(&scenario, row.variant.estimator)?));
+    }
+    let mut files = StagedFiles::new();
+    let mut table = Vec::with_capacity(PAPER.len());
+    let mut summaries = Vec::with_capacity(PAPER.len());
+    for (row, outcome) in &outcomes {
+        let summary = stage_run(&mut files, &args.out.join(row.variant.folder), outcome)?;
+        table.push((**row, row_cells(&outcome.detections, row)));
+        summaries.push(summary);
+    }
+    let figure3 = detector::report::plot::velocity_error_svg(
+        &[
+            ("ideal: reduced-order observer".to_owned(), outcomes[0].1.rows.as_slice()),
+            ("ideal: finite differences".to_owned(), outcomes[1].1.rows.as_slice()),
+        ],
+        &outcomes[0].1.phases,
+        detector::report::STARTUP_END,
+    )?;
+    stage(&mut files, &args.out.join("velocity_error_ideal.svg"), figure3.as_bytes())?;
+    let report = detector::report::markdown::paper_report(&setup, &table, &summaries, &PAPER);
+    stage(&mut files, &args.out.join("report.md"), report.as_bytes())?;
+    files.commit().with_context(|| format!("writing into `{}`", args.out.display()))?;
+    print!("{}", text_table(&table));
+    println!("\nreport: {}", args.out.join("report.md").display());
     Ok(())
 }

@@ -1,0 +1,269 @@
+//! One run of a scenario end to end (the paper's Fig. 1): the desired path mapped to the
+//! joint space, the true plant (the nominal model with the scenario's mass scale), the digital
+//! detector cycle with the chosen velocity estimator, and the detections found in the result.
+
+use crate::control::{FeedbackLinearization, Reference};
+use crate::cycle::DetectorCycle;
+use crate::detection::{Detections, Phase, detect};
+use crate::estimate::{Estimator, EstimatorKind};
+use crate::kinematics::{ElbowArm, KinematicsError};
+use crate::residual::{EnergyResidual, MomentumResidual};
+use crate::scenario::Scenario;
+use crate::simulation::{ContactPoint, Plant, Row, SimulationError, State, simulate};
+use crate::trajectory::{JointReference, TrajectoryError};
+use dynamics::{DynamicsModel, MassScaled};
+
+/// Why a run could not be set up or did not finish.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ExperimentError {
+    /// The initial position is out of reach on the chosen branch.
+    #[error("scenario `{scenario}`: `initial.position`: {source}")]
+    InitialPosition {
+        /// Scenario name.
+        scenario: String,
+        /// The inverse kinematics' error.
+        source: KinematicsError,
+    },
+    /// The desired path leaves the workspace or passes too close to a singularity.
+    #[error("scenario `{scenario}`: `trajectory`: {source}")]
+    Trajectory {
+        /// Scenario name.
+        scenario: String,
+        /// The trajectory's error.
+        source: TrajectoryError,
+    },
+    /// A scenario value the blocks reject (a gain, the mass scale, a force).
+    #[error("scenario `{scenario}`: {message}")]
+    Setup {
+        /// Scenario name.
+        scenario: String,
+        /// What was rejected.
+        message: String,
+    },
+    /// The simulation stopped.
+    #[error("scenario `{scenario}` with the {estimator}: {source}")]
+    Simulation {
+        /// Scenario name.
+        scenario: String,
+        /// Estimator used.
+        estimator: EstimatorKind,
+        /// Why it stopped.
+        source: SimulationError,
+    },
+}
+
+/// The end effector of the elbow arm is where the scenario's forces act.
+impl ContactPoint<3> for ElbowArm {
+    fn position(&self, q: &[f64; 3]) -> [f64; 3] {
+        self.forward(q)
+    }
+
+    fn jacobian(&self, q: &[f64; 3]) -> [[f64; 3]; 3] {
+        ElbowArm::jacobian(self, q)
+    }
+}
+
+/// Everything one run produced.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunOutcome<const N: usize> {
+    /// Scenario name.
+    pub scenario: String,
+    /// Estimator used.
+    pub estimator: EstimatorKind,
+    /// Name of the nominal dynamics model (`generated`, `newton-euler`).
+    pub model: String,
+    /// Threshold ρ [W].
+    pub threshold: f64,
+    /// Sample rate [Hz].
+    pub sample_rate_hz: f64,
+    /// Plant mass scale.
+    pub mass_scale: f64,
+    /// Energy residual gain k_σ [1/s].
+    pub k_sigma: f64,
+    /// Observer gain k₀ [1/s].
+    pub k0: f64,
+    /// The phases of the path.
+    pub phases: Vec<Phase>,
+    /// One row per sample.
+    pub rows: Vec<Row<N>>,
+    /// Events and pushes.
+    pub detections: Detections,
+}
+
+/// Eq. 23: k₀ = c̄₀ (v_max + η) / (2λ₁), with c̄₀ [kg·m²] the bound ‖C(q, q̇)‖ ≤ c̄₀‖q̇‖ and
+/// λ₁ [kg·m²] = min_q λ_min(M(q))/2; v_max, η [rad/s]. Returns k₀ [1/s].
+pub fn observer_gain(c0_bar: f64, lambda1: f64, v_max: f64, eta: f64) -> f64 {
+    c0_bar * (v_max + eta) / (2.0 * lambda1)
+}
+
+/// Runs `scenario` with the velocity estimator `estimator`, the nominal dynamics `model`
+/// (named `model_name` in reports) for the controller, observer and residuals, the same model
+/// scaled by the scenario's mass scale as the plant, the elbow kinematics `arm`, and the
+/// observer gain `k0` [1/s].
+pub fn run<M: DynamicsModel<3> + Clone>(
+    scenario: &Scenario,
+    estimator: EstimatorKind,
+    model: &M,
+    model_name: &str,
+    arm: &ElbowArm,
+    k0: f64,
+) -> Result<RunOutcome<3>, ExperimentError> {
+    let name = &scenario.name;
+    let setup = |message: String| ExperimentError::Setup { scenario: name.clone(), message };
+    let branch = scenario.initial.branch;
+    let q0 = arm
+        .inverse(&scenario.initial.position, branch)
+        .map_err(|source| ExperimentError::InitialPosition { scenario: name.clone(), source })?;
+    let reference = JointReference::new(scenario.trajectory.clone(), *arm, branch);
+    reference
+        .validate(1.0 / scenario.sample_rate_hz)
+        .map_err(|source| ExperimentError::Trajectory { scenario: name.clone(), source })?;
+    let forces = scenario.forces().map_err(|error| setup(error.to_string()))?;
+    let plant_model =
+        MassScaled::new(model.clone(), scenario.plant.mass_scale).map_err(|error| setup(error.to_string()))?;
+    let mut plant = Plant::new(plant_model, *arm, State { q: q0, qd: scenario.initial.velocity });
+    let energy = EnergyResidual::new(scenario.residual.k_sigma).map_err(|error| setup(error.to_string()))?;
+    let momentum = MomentumResidual::new(scenario.residual.k_r).map_err(|error| setup(error.to_string()))?;
+    let controller = FeedbackLinearization::new(scenario.controller.kp, scenario.controller.kd)
+        .map_err(|error| setup(error.to_string()))?;
+    let threshold = scenario.detection.threshold;
+    let cycle = |estimator| DetectorCycle::new(model.clone(), estimator, energy, momentum, controller, threshold);
+    let desired = |t: f64| reference.sample(t).map(|s| Reference { q: s.q, qd: s.qd, qdd: s.qdd });
+    let timing = scenario.timing();
+    let chosen = Estimator::new(estimator, k0).map_err(|error| setup(error.to_string()))?;
+    let rows = simulate(&mut plant, &mut cycle(chosen), &forces, desired, &timing)
+    .map_err(|source| ExperimentError::Simulation { scenario: name.clone(), estimator, source })?;
+    let phases = scenario.phases();
+    let detections = detect(&rows, forces.forces(), &phases, scenario.residual.k_sigma);
+    Ok(RunOutcome {
+        scenario: name.clone(),
+        estimator,
+        model: model_name.to_owned(),
+        threshold,
+        sample_rate_hz: scenario.sample_rate_hz,
+        mass_scale: scenario.plant.mass_scale,
+        k_sigma: scenario.residual.k_sigma,
+        k0,
+        phases,
+        rows,
+        detections,
+    })
+}
+
+/// The observer bounds of DESIGN §3 for the nominal model: ‖C(q, q̇)‖ ≤ c̄₀‖q̇‖ and
+/// λ₁‖x‖² ≤ ½xᵀM(q)x ≤ λ₂‖x‖² (eqs. 2, 3, 5), all in kg·m².
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ObserverBounds {
+    /// c̄₀ [kg·m²].
+    pub c0_bar: f64,
+    /// λ₁ = min_q λ_min(M(q))/2 [kg·m²].
+    pub lambda1: f64,
+    /// λ₂ = max_q λ_max(M(q))/2 [kg·m²].
+    pub lambda2: f64,
+}
+
+/// Which dynamics model runs the controller, observer, residuals and plant.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ModelChoice {
+    /// The generic recursive Newton–Euler path.
+    NewtonEuler,
+}
+
+impl ModelChoice {
+    /// The model used unless another is asked for.
+    pub const DEFAULT: ModelChoice = ModelChoice::NewtonEuler;
+    /// Every model's name, as the command line spells it.
+    pub const NAMES: [&'static str; 1] = ["newton-euler"];
+
+    /// The name the command line and the reports use.
+    pub const fn name(self) -> &'static str {
+        match self {
+            ModelChoice::NewtonEuler => "newton-euler",
+        }
+    }
+}
+
+/// A model name that is not one of [`ModelChoice::NAMES`].
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("unknown model `{0}` (expected one of: newton-euler)")]
+pub struct UnknownModel(pub String);
+
+impl std::str::FromStr for ModelChoice {
+    type Err = UnknownModel;
+
+    fn from_str(name: &str) -> Result<Self, Self::Err> {
+        match name {
+            "newton-euler" => Ok(ModelChoice::NewtonEuler),
+            other => Err(UnknownModel(other.to_owned())),
+        }
+    }
+}
+
+/// The nominal model, whichever was chosen.
+#[derive(Debug, Clone)]
+enum Nominal {
+    NewtonEuler(dynamics::NewtonEuler<3>),
+}
+
+/// What every run of the Table 1 arm shares: the nominal model, the arm's kinematics and the
+/// observer bounds computed over its joint space (computed once).
+#[derive(Debug, Clone)]
+pub struct Setup {
+    choice: ModelChoice,
+    nominal: Nominal,
+    arm: ElbowArm,
+    bounds: ObserverBounds,
+}
+
+/// Why the shared setup could not be built (a broken built-in description or model).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("setting up the elbow3r arm: {0}")]
+pub struct SetupError(pub String);
+
+impl Setup {
+    /// The Table 1 arm (`elbow3r`) with the chosen nominal model.
+    pub fn new(choice: ModelChoice) -> Result<Setup, SetupError> {
+        let description = dynamics::robots::builtin("elbow3r")
+            .ok_or_else(|| SetupError("the built-in robot `elbow3r` is missing".into()))?;
+        let arm = ElbowArm::from_description(&description).map_err(|e| SetupError(e.to_string()))?;
+        let nominal = match choice {
+            ModelChoice::NewtonEuler => Nominal::NewtonEuler(
+                dynamics::NewtonEuler::<3>::new(&description).map_err(|e| SetupError(e.to_string()))?,
+            ),
+        };
+        let bounds = match &nominal {
+            Nominal::NewtonEuler(model) => compute_bounds(model),
+        };
+        Ok(Setup { choice, nominal, arm, bounds })
+    }
+
+    /// The nominal model's name.
+    pub fn model_name(&self) -> &'static str {
+        self.choice.name()
+    }
+
+    /// The observer bounds of the nominal model.
+    pub fn bounds(&self) -> &ObserverBounds {
+        &self.bounds
+    }
+
+    /// The arm's kinematics.
+    pub fn arm(&self) -> &ElbowArm {
+        &self.arm
+    }
+
+    /// The observer gain of `scenario`: its `observer.k0` if given, else eq. 23.
+    pub fn k0(&self, scenario: &Scenario) -> f64 {
+        scenario.observer.k0.unwrap_or_else(|| {
+            observer_gain(self.bounds.c0_bar, self.bounds.lambda1, scenario.observer.v_max, scenario.observer.eta)
+        })
+    }
+
+    /// Runs `scenario` with `estimator` (see [`run`]).
+    pub fn run(&self, scenario: &Scenario, estimator: EstimatorKind) -> Result<RunOutcome<3>, ExperimentError> {
+        let k0 = self.k0(scenario);
+        match &self.nominal {
+            Nominal::NewtonEuler(model) => run(scenario, estimator, model, self.model_name(), &self.arm, k0),
+        }
+    }
+}

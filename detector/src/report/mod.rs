@@ -1,0 +1,76 @@
+//! What runs leave behind: `timeseries.csv`, `summary.json`, SVG figures, and for
+//! `detector paper` a `report.md` comparing the project's detection table with the paper's.
+//! Everything is computed in memory first and written all-or-nothing ([`StagedFiles`]).
+
+pub mod markdown;
+pub mod paper;
+pub mod plot;
+pub mod staged;
+pub mod summary;
+pub mod timeseries;
+
+pub use staged::StagedFiles;
+pub use summary::Summary;
+
+use crate::experiment::RunOutcome;
+use std::path::Path;
+
+/// The start-up stretch [s] (x̂₂(0) = 0 against q̇(0) ≠ 0): the observer converges within a few
+/// 1/k₀ and σ's start-up event decays within 5/k_σ = 0.1 s; figures scale their y axes and the
+/// summary reports the velocity error from here on.
+pub const STARTUP_END: f64 = 0.25;
+
+/// Writing outputs failed.
+#[derive(Debug, thiserror::Error)]
+pub enum ReportError {
+    /// A figure could not be drawn.
+    #[error(transparent)]
+    Plot(#[from] plot::PlotError),
+    /// A file could not be written.
+    #[error("writing `{path}`: {source}")]
+    Io {
+        /// The file.
+        path: String,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// JSON serialization failed.
+    #[error("serializing the summary: {0}")]
+    Json(#[from] serde_json::Error),
+}
+
+/// Stages one file, naming it in an error.
+pub fn stage(files: &mut StagedFiles, path: &Path, contents: &[u8]) -> Result<(), ReportError> {
+    files
+        .write(path, contents)
+        .map_err(|source| ReportError::Io { path: path.display().to_string(), source })
+}
+
+/// Stages a run's outputs in `dir`: `timeseries.csv`, `summary.json`, `velocity_error.svg`
+/// (Fig. 3 for this run) and `detection.svg` (Figs. 4/5/8). Returns the summary.
+pub fn stage_run<const N: usize>(
+    files: &mut StagedFiles,
+    dir: &Path,
+    outcome: &RunOutcome<N>,
+) -> Result<Summary, ReportError> {
+    let summary = Summary::of(outcome, STARTUP_END);
+    let title = format!("{}, {}", outcome.scenario, outcome.estimator);
+    stage(files, &dir.join("timeseries.csv"), timeseries::to_csv(&outcome.rows, &outcome.phases).as_bytes())?;
+    stage(files, &dir.join("summary.json"), serde_json::to_string_pretty(&summary)?.as_bytes())?;
+    let velocity = plot::velocity_error_svg(
+        &[(format!("{title}: velocity-estimation error ε = q̇ − q̇̂"), &outcome.rows)],
+        &outcome.phases,
+        STARTUP_END,
+    )?;
+    stage(files, &dir.join("velocity_error.svg"), velocity.as_bytes())?;
+    let detection = plot::detection_svg(
+        &title,
+        &outcome.rows,
+        &outcome.phases,
+        &outcome.detections.events,
+        outcome.threshold,
+        STARTUP_END,
+    )?;
+    stage(files, &dir.join("detection.svg"), detection.as_bytes())?;
+    Ok(summary)
+}

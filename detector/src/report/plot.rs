@@ -1,0 +1,357 @@
+//! SVG figures drawn with `plotters`, laid out like the paper's: the velocity-estimation error
+//! (Fig. 3) and the four-panel detection figure (Figs. 4, 5 and 8: end-effector position,
+//! external force, σ with ±ρ and the detections marked, external power), every panel with the
+//! phases A–G marked.
+//!
+//! Curves are thinned to the minimum and maximum of each screen column, so a spike of one
+//! sample stays visible while a figure stays a few hundred kilobytes.
+
+use crate::detection::{Event, Phase};
+use crate::simulation::Row;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::ops::Range;
+
+/// Drawing failed (plotters' error, as text).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("plot `{figure}`: {message}")]
+pub struct PlotError {
+    /// Which figure.
+    pub figure: String,
+    /// plotters' message.
+    pub message: String,
+}
+
+const WIDTH: u32 = 1100;
+const PANEL_HEIGHT: u32 = 230;
+/// Screen columns a curve is thinned to.
+const COLUMNS: usize = 1000;
+const AXIS_COLORS: [RGBColor; 3] = [RGBColor(31, 119, 180), RGBColor(255, 127, 14), RGBColor(44, 160, 44)];
+const CORRECT: RGBColor = RGBColor(0, 170, 0);
+
+/// One curve of a panel.
+struct Curve {
+    label: String,
+    color: RGBColor,
+    points: Vec<(f64, f64)>,
+}
+
+/// A star marker at a detection (green: correct, black: incorrect).
+struct Star {
+    t: f64,
+    value: f64,
+    correct: bool,
+}
+
+/// One panel: curves, optional horizontal lines (±ρ), markers, and a y range.
+struct Panel {
+    title: String,
+    y_label: String,
+    curves: Vec<Curve>,
+    horizontal: Vec<f64>,
+    stars: Vec<Star>,
+    y_range: Range<f64>,
+    /// Whether the y range cuts off part of a curve (noted in the title).
+    clipped: Option<String>,
+}
+
+/// Keeps, per screen column, the samples with the least and the largest value, in time order.
+fn thin(points: impl Iterator<Item = (f64, f64)>, t_range: &Range<f64>) -> Vec<(f64, f64)> {
+    let width = (t_range.end - t_range.start).max(f64::MIN_POSITIVE);
+    let mut out = Vec::with_capacity(2 * COLUMNS + 2);
+    let mut column: Option<(usize, (f64, f64), (f64, f64))> = None;
+    let flush = |out: &mut Vec<(f64, f64)>, low: (f64, f64), high: (f64, f64)| {
+        let (first, second) = if low.0 <= high.0 { (low, high) } else { (high, low) };
+        out.push(first);
+        if second != first {
+            out.push(second);
+        }
+    };
+    for (t, v) in points {
+        let index = (((t - t_range.start) / width) * COLUMNS as f64) as usize;
+        match &mut column {
+            Some((current, low, high)) if *current == index => {
+                if v < low.1 {
+                    *low = (t, v);
+                }
+                if v > high.1 {
+                    *high = (t, v);
+                }
+            }
+            _ => {
+                if let Some((_, low, high)) = column.take() {
+                    flush(&mut out, low, high);
+                }
+                column = Some((index, (t, v), (t, v)));
+            }
+        }
+    }
+    if let Some((_, low, high)) = column {
+        flush(&mut out, low, high);
+    }
+    out
+}
+
+/// A y range around every value, padded by 8 %, never empty.
+fn span(values: impl Iterator<Item = f64>) -> Range<f64> {
+    let (low, high) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| (l.min(v), h.max(v)));
+    if !low.is_finite() || !high.is_finite() {
+        return -1.0..1.0;
+    }
+    let pad = ((high - low) * 0.08).max(1e-3 * high.abs().max(low.abs())).max(1e-9);
+    (low - pad)..(high + pad)
+}
+
+fn draw_error<E: std::fmt::Debug>(figure: &str) -> impl Fn(E) -> PlotError + '_ {
+    move |error| PlotError { figure: figure.to_owned(), message: format!("{error:?}") }
+}
+
+/// Draws one panel into `area`.
+fn draw_panel(
+    area: &DrawingArea<SVGBackend<'_>, Shift>,
+    figure: &str,
+    panel: &Panel,
+    t_range: &Range<f64>,
+    phases: &[Phase],
+) -> Result<(), PlotError> {
+    let error = draw_error(figure);
+    let title = match &panel.clipped {
+        Some(note) => format!("{} ({note})", panel.title),
+        None => panel.title.clone(),
+    };
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 16))
+        .margin(6)
+        .x_label_area_size(28)
+        .y_label_area_size(62)
+        .build_cartesian_2d(t_range.clone(), panel.y_range.clone())
+        .map_err(&error)?;
+    chart
+        .configure_mesh()
+        .x_desc("t [s]")
+        .y_desc(panel.y_label.as_str())
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(&error)?;
+    let (y_low, y_high) = (panel.y_range.start, panel.y_range.end);
+    // Phase boundaries and labels.
+    for phase in phases {
+        if phase.start > t_range.start {
+            chart
+                .draw_series(std::iter::once(PathElement::new(
+                    vec![(phase.start, y_low), (phase.start, y_high)],
+                    BLACK.mix(0.25),
+                )))
+                .map_err(&error)?;
+        }
+        let middle = 0.5 * (phase.start + phase.end.min(t_range.end));
+        chart
+            .draw_series(std::iter::once(Text::new(
+                phase.label.clone(),
+                (middle, y_high - 0.02 * (y_high - y_low)),
+                ("sans-serif", 14).into_font().color(&BLACK.mix(0.6)),
+            )))
+            .map_err(&error)?;
+    }
+    for &level in &panel.horizontal {
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                vec![(t_range.start, level), (t_range.end, level)],
+                RED.mix(0.7).stroke_width(1),
+            )))
+            .map_err(&error)?;
+    }
+    for curve in &panel.curves {
+        let clamped = curve.points.iter().map(|&(t, v)| (t, v.clamp(y_low, y_high)));
+        chart
+            .draw_series(LineSeries::new(clamped, curve.color.stroke_width(1)))
+            .map_err(&error)?
+            .label(curve.label.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], curve.color));
+    }
+    for star in &panel.stars {
+        let color = if star.correct { CORRECT } else { BLACK };
+        let at = (star.t, star.value.clamp(y_low, y_high));
+        chart
+            .draw_series(std::iter::once(EmptyElement::at(at) + star_shape(color)))
+            .map_err(&error)?;
+    }
+    if panel.curves.len() > 1 || !panel.stars.is_empty() {
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK.mix(0.3))
+            .draw()
+            .map_err(&error)?;
+    }
+    Ok(())
+}
+
+/// A five-pointed star of radius 7 px around the origin.
+fn star_shape(color: RGBColor) -> Polygon<(i32, i32)> {
+    let points: Vec<(i32, i32)> = (0..10)
+        .map(|i| {
+            let radius = if i % 2 == 0 { 7.0 } else { 3.0 };
+            let angle = std::f64::consts::PI * (f64::from(i) / 5.0 - 0.5);
+            ((radius * angle.cos()).round() as i32, (radius * angle.sin()).round() as i32)
+        })
+        .collect();
+    Polygon::new(points, color.filled())
+}
+
+/// Draws the panels one above the other into an SVG document.
+fn render(figure: &str, panels: &[Panel], t_range: &Range<f64>, phases: &[Phase]) -> Result<String, PlotError> {
+    let mut svg = String::new();
+    {
+        let height = PANEL_HEIGHT * panels.len() as u32;
+        let root = SVGBackend::with_string(&mut svg, (WIDTH, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(draw_error(figure))?;
+        for (area, panel) in root.split_evenly((panels.len(), 1)).iter().zip(panels) {
+            draw_panel(area, figure, panel, t_range, phases)?;
+        }
+        root.present().map_err(draw_error(figure))?;
+    }
+    Ok(svg)
+}
+
+fn time_range<const N: usize>(rows: &[Row<N>]) -> Range<f64> {
+    let end = rows.last().map_or(1.0, |r| r.t).max(1e-3);
+    0.0..end
+}
+
+/// Fig. 3: the velocity-estimation error ε = q̇ − q̇̂ per joint [rad/s], one panel per run
+/// (`title`, rows). The y range is set by the error after the start-up (t ≥ `settle` [s]);
+/// the start-up error, larger, is clipped and its peak noted in the title.
+pub fn velocity_error_svg<const N: usize>(
+    runs: &[(String, &[Row<N>])],
+    phases: &[Phase],
+    settle: f64,
+) -> Result<String, PlotError> {
+    let t_range = runs.first().map_or(0.0..1.0, |(_, rows)| time_range(rows));
+    let panels = runs
+        .iter()
+        .map(|(title, rows)| {
+            let error = |row: &Row<N>, i: usize| row.qd[i] - row.qd_hat[i];
+            let curves = (0..N)
+                .map(|i| Curve {
+                    label: format!("ε{}", i + 1),
+                    color: AXIS_COLORS[i % AXIS_COLORS.len()],
+                    points: thin(rows.iter().map(|row| (row.t, error(row, i))), &t_range),
+                })
+                .collect();
+            let settled = rows.iter().filter(|r| r.t >= settle).flat_map(|r| (0..N).map(move |i| error(r, i)));
+            let y_range = span(settled.chain([0.0]));
+            let peak = rows.iter().flat_map(|r| (0..N).map(move |i| error(r, i))).fold(0.0f64, |m, e| m.max(e.abs()));
+            let clipped = (peak > y_range.end.max(-y_range.start))
+                .then(|| format!("start-up peak {peak:.2} rad/s clipped"));
+            Panel {
+                title: title.clone(),
+                y_label: "ε [rad/s]".into(),
+                curves,
+                horizontal: vec![],
+                stars: vec![],
+                y_range,
+                clipped,
+            }
+        })
+        .collect::<Vec<_>>();
+    render("velocity_error", &panels, &t_range, phases)
+}
+
+/// Figs. 4/5/8: p_ee [m], f_ext [N], σ [W] with ±ρ and a star at each event's start (green:
+/// correct, black: incorrect), and P_ext [W]. σ's y range is set by σ after the start-up
+/// (t ≥ `settle` [s]) and by ±2ρ; a larger start-up peak is clipped and noted in the title.
+pub fn detection_svg<const N: usize>(
+    title: &str,
+    rows: &[Row<N>],
+    phases: &[Phase],
+    events: &[Event],
+    threshold: f64,
+    settle: f64,
+) -> Result<String, PlotError> {
+    let t_range = time_range(rows);
+    let axes = |name: &str, value: &dyn Fn(&Row<N>) -> [f64; 3]| -> Vec<Curve> {
+        ["x", "y", "z"]
+            .iter()
+            .enumerate()
+            .map(|(i, axis)| Curve {
+                label: format!("{name}_{axis}"),
+                color: AXIS_COLORS[i],
+                points: thin(rows.iter().map(|row| (row.t, value(row)[i])), &t_range),
+            })
+            .collect()
+    };
+    let position = axes("p", &|row| row.p_ee);
+    let force = axes("f", &|row| row.f_ext);
+    let values = |curves: &[Curve]| curves.iter().flat_map(|c| c.points.iter().map(|p| p.1)).collect::<Vec<_>>();
+    let settled_sigma = rows.iter().filter(|r| r.t >= settle).map(|r| r.sigma);
+    let sigma_range = span(settled_sigma.chain([2.0 * threshold, -2.0 * threshold]));
+    let sigma_peak = rows.iter().fold(0.0f64, |m, r| m.max(r.sigma.abs()));
+    let sigma_at = |t: f64| rows.iter().find(|r| r.t >= t).map_or(0.0, |r| r.sigma);
+    let panels = vec![
+        Panel {
+            title: format!("{title}: end-effector position"),
+            y_label: "p_ee [m]".into(),
+            y_range: span(values(&position).into_iter()),
+            curves: position,
+            horizontal: vec![],
+            stars: vec![],
+            clipped: None,
+        },
+        Panel {
+            title: "external force at the end effector".into(),
+            y_label: "f_ext [N]".into(),
+            y_range: span(values(&force).into_iter().chain([0.0])),
+            curves: force,
+            horizontal: vec![],
+            stars: vec![],
+            clipped: None,
+        },
+        Panel {
+            title: format!("energy residual σ, threshold ±ρ = ±{threshold} W, detections: green correct, black incorrect"),
+            y_label: "σ [W]".into(),
+            curves: vec![Curve {
+                label: "σ".into(),
+                color: AXIS_COLORS[0],
+                points: thin(rows.iter().map(|r| (r.t, r.sigma)), &t_range),
+            }],
+            horizontal: vec![threshold, -threshold],
+            stars: events.iter().map(|e| Star { t: e.start, value: sigma_at(e.start), correct: e.correct }).collect(),
+            clipped: (sigma_peak > sigma_range.end.max(-sigma_range.start))
+                .then(|| format!("start-up peak {sigma_peak:.0} W clipped")),
+            y_range: sigma_range,
+        },
+        Panel {
+            title: "external power P_ext = q̇ᵀτ_ext".into(),
+            y_label: "P_ext [W]".into(),
+            curves: vec![Curve {
+                label: "P_ext".into(),
+                color: AXIS_COLORS[1],
+                points: thin(rows.iter().map(|r| (r.t, r.p_ext)), &t_range),
+            }],
+            horizontal: vec![],
+            stars: vec![],
+            y_range: span(rows.iter().map(|r| r.p_ext).chain([threshold, -threshold])),
+            clipped: None,
+        },
+    ];
+    render("detection", &panels, &t_range, phases)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn thinning_keeps_a_single_sample_spike() {
+        let points = (0..100_000).map(|k| {
+            let t = f64::from(k) * 1e-4;
+            (t, if k == 54_321 { 100.0 } else { 0.0 })
+        });
+        let thinned = thin(points, &(0.0..10.0));
+        assert!(thinned.len() <= 2 * COLUMNS + 2);
+        assert!(thinned.iter().any(|&(_, v)| v == 100.0));
+        assert!(thinned.windows(2).all(|w| w[0].0 <= w[1].0));
+    }
+}

@@ -1,0 +1,94 @@
+//! `summary.json`: what a run found (DESIGN §5): the pushes and whether each was detected, the
+//! events and whether each was correct, the counts, and the velocity-estimation error.
+
+use crate::detection::{Event, Push};
+use crate::experiment::RunOutcome;
+use serde::Serialize;
+
+/// Statistics of the velocity-estimation error ‖q̇ − q̇̂‖ [rad/s] over a stretch of samples.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ErrorStats {
+    /// Root mean square of ‖ε‖ [rad/s].
+    pub rms: f64,
+    /// Largest ‖ε‖ [rad/s].
+    pub max: f64,
+}
+
+/// The contents of `summary.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Summary {
+    /// Scenario name.
+    pub scenario: String,
+    /// Velocity estimator.
+    pub estimator: String,
+    /// Detector (`energy`: |σ| ≥ ρ, eq. 25).
+    pub detector: String,
+    /// Dynamics model used by the controller, observer and residuals.
+    pub model: String,
+    /// Threshold ρ [W].
+    pub threshold: f64,
+    /// Controller sample rate [Hz].
+    pub sample_rate_hz: f64,
+    /// Plant mass scale (true masses ÷ nominal).
+    pub mass_scale: f64,
+    /// Energy residual gain k_σ [1/s].
+    pub k_sigma: f64,
+    /// Observer gain k₀ [1/s] (reported for every estimator; only the observer uses it).
+    pub k0: f64,
+    /// Duration [s].
+    pub duration: f64,
+    /// Every applied force and its outcome.
+    pub pushes: Vec<Push>,
+    /// Every maximal interval with |σ| ≥ ρ.
+    pub events: Vec<Event>,
+    /// Number of incorrect events.
+    pub false_alarms: usize,
+    /// Number of pushes not detected.
+    pub missed: usize,
+    /// RMS of ‖q̇ − q̇̂‖ over the whole run [rad/s].
+    pub velocity_error_rms: f64,
+    /// Largest ‖q̇ − q̇̂‖ over the whole run [rad/s] (the start-up error when x̂₂(0) = 0).
+    pub velocity_error_max: f64,
+    /// The same after the start-up, from `startup_end` on.
+    pub velocity_error_after_startup: ErrorStats,
+    /// End of the start-up stretch [s] excluded above.
+    pub startup_end: f64,
+}
+
+/// Error statistics over the rows with t ≥ `from` [s].
+pub fn velocity_error<const N: usize>(outcome: &RunOutcome<N>, from: f64) -> ErrorStats {
+    let errors = outcome.rows.iter().filter(|r| r.t >= from).map(|r| {
+        let e: f64 = (0..N).map(|i| (r.qd[i] - r.qd_hat[i]).powi(2)).sum();
+        e.sqrt()
+    });
+    let (count, sum_sq, max) = errors.fold((0usize, 0.0, 0.0f64), |(n, s, m), e| (n + 1, s + e * e, m.max(e)));
+    ErrorStats { rms: if count == 0 { 0.0 } else { (sum_sq / count as f64).sqrt() }, max }
+}
+
+impl Summary {
+    /// The summary of a run; `startup_end` [s] bounds the start-up stretch excluded from
+    /// [`velocity_error_after_startup`](Self::velocity_error_after_startup).
+    pub fn of<const N: usize>(outcome: &RunOutcome<N>, startup_end: f64) -> Summary {
+        let whole = velocity_error(outcome, f64::NEG_INFINITY);
+        Summary {
+            scenario: outcome.scenario.clone(),
+            estimator: outcome.estimator.to_string(),
+            detector: "energy".into(),
+            model: outcome.model.clone(),
+            threshold: outcome.threshold,
+            sample_rate_hz: outcome.sample_rate_hz,
+            mass_scale: outcome.mass_scale,
+            k_sigma: outcome.k_sigma,
+            k0: outcome.k0,
+            duration: outcome.rows.last().map_or(0.0, |r| r.t),
+            pushes: outcome.detections.pushes.clone(),
+            events: outcome.detections.events.clone(),
+            false_alarms: outcome.detections.false_alarms,
+            missed: outcome.detections.missed,
+            velocity_error_rms: whole.rms,
+            velocity_error_max: whole.max,
+            velocity_error_after_startup: velocity_error(outcome, startup_end),
+            startup_end,
+        }
+    }
+}

@@ -1,0 +1,328 @@
+//! Scenarios as data (DESIGN §4): gains, threshold, observer bounds, sample rate, plant mass
+//! scale, duration, initial state, the desired path with its phase labels and the applied
+//! forces, read from TOML. The paper's three variants are built into the binary
+//! ([`BUILTIN`]); any other file works the same way.
+//!
+//! Every key is required unless documented as optional, unknown keys are errors, and values
+//! are checked: an error names the scenario and the key.
+
+use crate::detection::Phase;
+use crate::kinematics::Branch;
+use crate::simulation::{AppliedForce, ForceSchedule, Timing};
+use crate::trajectory::Path;
+use serde::Deserialize;
+
+/// The built-in scenarios, by name, as TOML text.
+pub const BUILTIN: &[(&str, &str)] = &[
+    ("ideal", include_str!("../scenarios/ideal.toml")),
+    ("uncertain", include_str!("../scenarios/uncertain.toml")),
+    ("compliant", include_str!("../scenarios/compliant.toml")),
+];
+
+/// Sample rate when a scenario gives none [Hz].
+pub const DEFAULT_SAMPLE_RATE_HZ: f64 = 1000.0;
+/// RK4 steps of the plant per sample interval when a scenario gives none.
+pub const DEFAULT_PLANT_SUBSTEPS: u32 = 2;
+
+fn default_sample_rate_hz() -> f64 {
+    DEFAULT_SAMPLE_RATE_HZ
+}
+
+fn default_plant_substeps() -> u32 {
+    DEFAULT_PLANT_SUBSTEPS
+}
+
+/// A scenario that could not be read or is not valid.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ScenarioError {
+    /// Neither a built-in name nor a readable file.
+    #[error("scenario `{name}` is neither a built-in scenario ({builtins}) nor a readable file: {message}")]
+    NotFound {
+        /// What was asked for.
+        name: String,
+        /// The built-in names.
+        builtins: String,
+        /// The I/O error.
+        message: String,
+    },
+    /// The TOML is malformed, a key is missing or unknown, or a value has the wrong type.
+    #[error("scenario `{source}`: {message}")]
+    Parse {
+        /// The scenario's name or path.
+        source: String,
+        /// The parser's message (with line, column and key).
+        message: String,
+    },
+    /// A value is out of its range.
+    #[error("scenario `{source}`: `{key}` = {value}: {why}")]
+    Invalid {
+        /// The scenario's name or path.
+        source: String,
+        /// The offending key, with its table (`controller.kp[1]`).
+        key: String,
+        /// Its value, as written.
+        value: String,
+        /// What is wrong with it.
+        why: String,
+    },
+}
+
+/// `[plant]`: the true robot.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlantSection {
+    /// True link masses and inertia tensors ÷ the nominal ones (1.05 is the paper's +5 %).
+    pub mass_scale: f64,
+}
+
+/// `[controller]`: eq. 24.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerSection {
+    /// Diagonal of K_p [1/s²].
+    pub kp: [f64; 3],
+    /// Diagonal of K_d [1/s].
+    pub kd: [f64; 3],
+}
+
+/// `[residual]`: eqs. 11 and 15.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ResidualSection {
+    /// Energy residual gain k_σ [1/s].
+    pub k_sigma: f64,
+    /// Diagonal of the momentum residual gain K_r [1/s].
+    pub k_r: [f64; 3],
+}
+
+/// `[observer]`: eqs. 19–23.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObserverSection {
+    /// Bound on the joint speed v_max [rad/s] (eq. 20).
+    pub v_max: f64,
+    /// Bound η [rad/s] on the estimation error (eq. 22).
+    pub eta: f64,
+    /// Optional: k₀ [1/s] instead of eq. 23's c̄₀(v_max + η)/(2λ₁).
+    #[serde(default)]
+    pub k0: Option<f64>,
+}
+
+/// `[detection]`: eq. 25.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DetectionSection {
+    /// Threshold ρ [W].
+    pub threshold: f64,
+}
+
+/// `[initial]`: the state at t = 0.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InitialSection {
+    /// End-effector position [m], base frame; q(0) is its inverse kinematics on `branch`.
+    pub position: [f64; 3],
+    /// Inverse-kinematics branch of q(0) and of the whole desired path.
+    pub branch: Branch,
+    /// Joint velocity q̇(0) [rad/s]. Every estimator starts from q̇̂(0) = 0.
+    pub velocity: [f64; 3],
+}
+
+/// One scenario file.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Name, used in reports.
+    pub name: String,
+    /// Optional: one line for reports.
+    #[serde(default)]
+    pub description: String,
+    /// Duration [s].
+    pub duration: f64,
+    /// Optional: sample rate of the controller, observer and residuals [Hz], default
+    /// [`DEFAULT_SAMPLE_RATE_HZ`].
+    #[serde(default = "default_sample_rate_hz")]
+    pub sample_rate_hz: f64,
+    /// Optional: RK4 steps of the plant per sample interval, default [`DEFAULT_PLANT_SUBSTEPS`].
+    #[serde(default = "default_plant_substeps")]
+    pub plant_substeps: u32,
+    /// The true robot.
+    pub plant: PlantSection,
+    /// Controller gains.
+    pub controller: ControllerSection,
+    /// Residual gains.
+    pub residual: ResidualSection,
+    /// Observer bounds.
+    pub observer: ObserverSection,
+    /// Detection threshold.
+    pub detection: DetectionSection,
+    /// Initial state.
+    pub initial: InitialSection,
+    /// Desired end-effector path with phase labels.
+    pub trajectory: Path,
+    /// Optional: forces at the end effector (`[[force]]` tables).
+    #[serde(default)]
+    pub force: Vec<AppliedForce>,
+}
+
+impl Scenario {
+    /// A built-in scenario by name, or else a scenario file at that path.
+    pub fn load(name_or_path: &str) -> Result<Scenario, ScenarioError> {
+        if let Some((name, text)) = BUILTIN.iter().find(|(name, _)| *name == name_or_path) {
+            return Scenario::parse(text, name);
+        }
+        let text = std::fs::read_to_string(name_or_path).map_err(|error| ScenarioError::NotFound {
+            name: name_or_path.to_owned(),
+            builtins: BUILTIN.iter().map(|(name, _)| *name).collect::<Vec<_>>().join(", "),
+            message: error.to_string(),
+        })?;
+        Scenario::parse(&text, name_or_path)
+    }
+
+    /// Parses and validates TOML text; `source` names it in errors.
+    pub fn parse(text: &str, source: &str) -> Result<Scenario, ScenarioError> {
+        let scenario: Scenario = toml::from_str(text).map_err(|error| ScenarioError::Parse {
+            source: source.to_owned(),
+            message: error.to_string().trim_end().to_owned(),
+        })?;
+        scenario.validate(source)?;
+        Ok(scenario)
+    }
+
+    /// Checks every value's range; `source` names the scenario in errors.
+    pub fn validate(&self, source: &str) -> Result<(), ScenarioError> {
+        let invalid = |key: String, value: String, why: &str| ScenarioError::Invalid {
+            source: source.to_owned(),
+            key,
+            value,
+            why: why.to_owned(),
+        };
+        let positive = |key: &str, value: f64| {
+            if value.is_finite() && value > 0.0 {
+                Ok(())
+            } else {
+                Err(invalid(key.to_owned(), value.to_string(), "must be a positive finite number"))
+            }
+        };
+        let each = |key: &str, values: &[f64; 3], non_negative: bool| {
+            for (i, &value) in values.iter().enumerate() {
+                let ok = value.is_finite() && (!non_negative || value >= 0.0);
+                if !ok {
+                    let why = if non_negative { "must be a finite number ≥ 0" } else { "must be finite" };
+                    return Err(invalid(format!("{key}[{i}]"), value.to_string(), why));
+                }
+            }
+            Ok(())
+        };
+        positive("duration", self.duration)?;
+        positive("sample_rate_hz", self.sample_rate_hz)?;
+        if !(1..=1000).contains(&self.plant_substeps) {
+            return Err(invalid("plant_substeps".into(), self.plant_substeps.to_string(), "must be 1 to 1000"));
+        }
+        positive("plant.mass_scale", self.plant.mass_scale)?;
+        each("controller.kp", &self.controller.kp, true)?;
+        each("controller.kd", &self.controller.kd, true)?;
+        positive("residual.k_sigma", self.residual.k_sigma)?;
+        for (i, &k) in self.residual.k_r.iter().enumerate() {
+            positive(&format!("residual.k_r[{i}]"), k)?;
+        }
+        positive("observer.v_max", self.observer.v_max)?;
+        positive("observer.eta", self.observer.eta)?;
+        if let Some(k0) = self.observer.k0 {
+            positive("observer.k0", k0)?;
+        }
+        positive("detection.threshold", self.detection.threshold)?;
+        each("initial.position", &self.initial.position, false)?;
+        each("initial.velocity", &self.initial.velocity, false)?;
+        for (_, _, segment) in self.trajectory.segments() {
+            if let Some(label) = &segment.phase {
+                let printable = !label.is_empty() && label.chars().all(|c| c.is_alphanumeric() || " -_+/".contains(c));
+                if !printable {
+                    return Err(invalid(
+                        "trajectory.segment.phase".into(),
+                        format!("{label:?}"),
+                        "must be a non-empty label of letters, digits, spaces and - _ + /",
+                    ));
+                }
+            }
+        }
+        for (i, force) in self.force.iter().enumerate() {
+            force
+                .validate()
+                .map_err(|error| invalid(format!("force[{i}]"), format!("{:?}", force.name), &error.to_string()))?;
+        }
+        Ok(())
+    }
+
+    /// The run's timing.
+    pub fn timing(&self) -> Timing {
+        Timing {
+            sample_rate_hz: self.sample_rate_hz,
+            plant_substeps: self.plant_substeps,
+            duration: self.duration,
+        }
+    }
+
+    /// The forces as a schedule (validated by [`validate`](Self::validate)).
+    pub fn forces(&self) -> Result<ForceSchedule, crate::simulation::ForceError> {
+        ForceSchedule::new(self.force.clone())
+    }
+
+    /// The phases of the path: consecutive segments with the same label merged, unlabelled
+    /// segments labelled `-`, and the rest after the path's end (if the run is longer) part
+    /// of the last phase.
+    pub fn phases(&self) -> Vec<Phase> {
+        let mut phases: Vec<Phase> = Vec::new();
+        for (start, end, segment) in self.trajectory.segments() {
+            let label = segment.phase.clone().unwrap_or_else(|| "-".to_owned());
+            match phases.last_mut() {
+                Some(last) if last.label == label => last.end = end,
+                _ => phases.push(Phase { label, start, end }),
+            }
+        }
+        if let Some(last) = phases.last_mut() {
+            last.end = last.end.max(self.duration);
+        }
+        phases
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn builtins_parse_and_have_the_paper_phases() {
+        for (name, _) in BUILTIN {
+            let scenario = Scenario::load(name).unwrap();
+            assert_eq!(&scenario.name, name);
+            let labels: Vec<String> = scenario.phases().into_iter().map(|p| p.label).collect();
+            assert_eq!(labels, ["A", "B", "C", "D", "E", "F", "G"]);
+            assert_eq!(scenario.force.len(), 4);
+        }
+    }
+
+    fn ideal_with(from: &str, to: &str) -> Result<Scenario, ScenarioError> {
+        let text = BUILTIN[0].1;
+        assert!(text.contains(from), "{from}");
+        Scenario::parse(&text.replacen(from, to, 1), "edited")
+    }
+
+    #[test]
+    fn errors_name_the_key() {
+        let message = |from, to| ideal_with(from, to).unwrap_err().to_string();
+        assert!(message("threshold = 8.0", "threshold = -8.0").contains("`detection.threshold`"));
+        assert!(message("threshold = 8.0", "treshold = 8.0").contains("treshold"));
+        assert!(message("kd = [70.0, 70.0, 70.0]", "kd = [70.0, -1.0, 70.0]").contains("`controller.kd[1]`"));
+        assert!(message("plant_substeps = 2", "plant_substeps = 0").contains("`plant_substeps`"));
+        assert!(message("end = 2.8", "end = 2.1").contains("`force[0]`"));
+        assert!(message("duration = 13.0", "duration = \"long\"").contains("duration"));
+        assert!(message("name = \"ideal\"\n", "").contains("name"));
+    }
+
+    #[test]
+    fn unknown_scenario_lists_the_builtins() {
+        let error = Scenario::load("no-such-scenario.toml").unwrap_err().to_string();
+        assert!(error.contains("ideal, uncertain, compliant"), "{error}");
+    }
+}
