@@ -6,9 +6,14 @@ pub mod control;
 pub mod cycle;
 pub mod detection;
 pub mod estimate;
+pub mod experiment;
+pub mod kinematics;
 pub mod linalg;
+pub mod report;
 pub mod residual;
+pub mod scenario;
 pub mod simulation;
+pub mod trajectory;
 
 #[cfg(test)]
 mod test_model;
