@@ -109,30 +109,71 @@ pub fn run<M: DynamicsModel<3> + Clone>(
     k0: f64,
 ) -> Result<RunOutcome<3>, ExperimentError> {
     let name = &scenario.name;
-    let setup = |message: String| ExperimentError::Setup { scenario: name.clone(), message };
+    let setup = |message: String| ExperimentError::Setup {
+        scenario: name.clone(),
+        message,
+    };
     let branch = scenario.initial.branch;
     let q0 = arm
         .inverse(&scenario.initial.position, branch)
-        .map_err(|source| ExperimentError::InitialPosition { scenario: name.clone(), source })?;
+        .map_err(|source| ExperimentError::InitialPosition {
+            scenario: name.clone(),
+            source,
+        })?;
     let reference = JointReference::new(scenario.trajectory.clone(), *arm, branch);
     reference
         .validate(1.0 / scenario.sample_rate_hz)
-        .map_err(|source| ExperimentError::Trajectory { scenario: name.clone(), source })?;
-    let forces = scenario.forces().map_err(|error| setup(error.to_string()))?;
-    let plant_model =
-        MassScaled::new(model.clone(), scenario.plant.mass_scale).map_err(|error| setup(error.to_string()))?;
-    let mut plant = Plant::new(plant_model, *arm, State { q: q0, qd: scenario.initial.velocity });
-    let energy = EnergyResidual::new(scenario.residual.k_sigma).map_err(|error| setup(error.to_string()))?;
-    let momentum = MomentumResidual::new(scenario.residual.k_r).map_err(|error| setup(error.to_string()))?;
+        .map_err(|source| ExperimentError::Trajectory {
+            scenario: name.clone(),
+            source,
+        })?;
+    let forces = scenario
+        .forces()
+        .map_err(|error| setup(error.to_string()))?;
+    let plant_model = MassScaled::new(model.clone(), scenario.plant.mass_scale)
+        .map_err(|error| setup(error.to_string()))?;
+    let mut plant = Plant::new(
+        plant_model,
+        *arm,
+        State {
+            q: q0,
+            qd: scenario.initial.velocity,
+        },
+    );
+    let energy =
+        EnergyResidual::new(scenario.residual.k_sigma).map_err(|error| setup(error.to_string()))?;
+    let momentum =
+        MomentumResidual::new(scenario.residual.k_r).map_err(|error| setup(error.to_string()))?;
     let controller = FeedbackLinearization::new(scenario.controller.kp, scenario.controller.kd)
         .map_err(|error| setup(error.to_string()))?;
     let threshold = scenario.detection.threshold;
-    let cycle = |estimator| DetectorCycle::new(model.clone(), estimator, energy, momentum, controller, threshold);
-    let desired = |t: f64| reference.sample(t).map(|s| Reference { q: s.q, qd: s.qd, qdd: s.qdd });
+    let cycle = |estimator| {
+        DetectorCycle::new(
+            model.clone(),
+            estimator,
+            energy,
+            momentum,
+            controller,
+            threshold,
+        )
+    };
+    let desired = |t: f64| {
+        reference.sample(t).map(|s| Reference {
+            q: s.q,
+            qd: s.qd,
+            qdd: s.qdd,
+        })
+    };
     let timing = scenario.timing();
     let chosen = Estimator::new(estimator, k0).map_err(|error| setup(error.to_string()))?;
-    let rows = simulate(&mut plant, &mut cycle(chosen), &forces, desired, &timing)
-    .map_err(|source| ExperimentError::Simulation { scenario: name.clone(), estimator, source })?;
+    let rows =
+        simulate(&mut plant, &mut cycle(chosen), &forces, desired, &timing).map_err(|source| {
+            ExperimentError::Simulation {
+                scenario: name.clone(),
+                estimator,
+                source,
+            }
+        })?;
     let phases = scenario.phases();
     let detections = detect(&rows, forces.forces(), &phases, scenario.residual.k_sigma);
     Ok(RunOutcome {
@@ -225,16 +266,23 @@ impl Setup {
     pub fn new(choice: ModelChoice) -> Result<Setup, SetupError> {
         let description = dynamics::robots::builtin("elbow3r")
             .ok_or_else(|| SetupError("the built-in robot `elbow3r` is missing".into()))?;
-        let arm = ElbowArm::from_description(&description).map_err(|e| SetupError(e.to_string()))?;
+        let arm =
+            ElbowArm::from_description(&description).map_err(|e| SetupError(e.to_string()))?;
         let nominal = match choice {
             ModelChoice::NewtonEuler => Nominal::NewtonEuler(
-                dynamics::NewtonEuler::<3>::new(&description).map_err(|e| SetupError(e.to_string()))?,
+                dynamics::NewtonEuler::<3>::new(&description)
+                    .map_err(|e| SetupError(e.to_string()))?,
             ),
         };
         let bounds = match &nominal {
             Nominal::NewtonEuler(model) => compute_bounds(model),
         };
-        Ok(Setup { choice, nominal, arm, bounds })
+        Ok(Setup {
+            choice,
+            nominal,
+            arm,
+            bounds,
+        })
     }
 
     /// The nominal model's name.
@@ -255,15 +303,77 @@ impl Setup {
     /// The observer gain of `scenario`: its `observer.k0` if given, else eq. 23.
     pub fn k0(&self, scenario: &Scenario) -> f64 {
         scenario.observer.k0.unwrap_or_else(|| {
-            observer_gain(self.bounds.c0_bar, self.bounds.lambda1, scenario.observer.v_max, scenario.observer.eta)
+            observer_gain(
+                self.bounds.c0_bar,
+                self.bounds.lambda1,
+                scenario.observer.v_max,
+                scenario.observer.eta,
+            )
         })
     }
 
     /// Runs `scenario` with `estimator` (see [`run`]).
-    pub fn run(&self, scenario: &Scenario, estimator: EstimatorKind) -> Result<RunOutcome<3>, ExperimentError> {
+    pub fn run(
+        &self,
+        scenario: &Scenario,
+        estimator: EstimatorKind,
+    ) -> Result<RunOutcome<3>, ExperimentError> {
         let k0 = self.k0(scenario);
         match &self.nominal {
-            Nominal::NewtonEuler(model) => run(scenario, estimator, model, self.model_name(), &self.arm, k0),
+            Nominal::NewtonEuler(model) => {
+                run(scenario, estimator, model, self.model_name(), &self.arm, k0)
+            }
         }
+    }
+}
+
+/// Interim grid search for the observer bounds over the joint space (to be replaced by the
+/// `bounds` module): λ(M) by faer's symmetric eigen-solver on a grid of every joint, c̄₀ as the
+/// largest ‖C(q, u)‖₂ over unit directions u on a coarser grid.
+fn compute_bounds<M: DynamicsModel<3>>(model: &M) -> ObserverBounds {
+    use faer::{Mat, Side};
+    let angle = |k: usize, n: usize| {
+        -std::f64::consts::PI + 2.0 * std::f64::consts::PI * k as f64 / n as f64
+    };
+    let eigenvalues = |a: &[[f64; 3]; 3]| -> Vec<f64> {
+        Mat::<f64>::from_fn(3, 3, |i, j| a[i][j])
+            .self_adjoint_eigenvalues(Side::Lower)
+            .unwrap_or_default()
+    };
+    let (mut lambda_min, mut lambda_max, mut c0_bar) = (f64::INFINITY, 0.0f64, 0.0f64);
+    let n = 24;
+    for (i, j, k) in (0..n).flat_map(|i| (0..n).flat_map(move |j| (0..n).map(move |k| (i, j, k)))) {
+        let q = [angle(i, n), angle(j, n), angle(k, n)];
+        let values = eigenvalues(&model.mass_matrix(&q));
+        if let (Some(low), Some(high)) = (values.first(), values.last()) {
+            lambda_min = lambda_min.min(*low);
+            lambda_max = lambda_max.max(*high);
+        }
+    }
+    let (n, directions) = (8, 200);
+    let golden = std::f64::consts::PI * (3.0 - 5.0f64.sqrt());
+    for (i, j, k) in (0..n).flat_map(|i| (0..n).flat_map(move |j| (0..n).map(move |k| (i, j, k)))) {
+        let q = [angle(i, n), angle(j, n), angle(k, n)];
+        for d in 0..directions {
+            let z = 1.0 - 2.0 * (d as f64 + 0.5) / directions as f64;
+            let radius = (1.0 - z * z).sqrt();
+            let u = [
+                radius * (golden * d as f64).cos(),
+                radius * (golden * d as f64).sin(),
+                z,
+            ];
+            let c = model.coriolis_matrix(&q, &u);
+            let ctc: [[f64; 3]; 3] = std::array::from_fn(|a| {
+                std::array::from_fn(|b| (0..3).map(|r| c[r][a] * c[r][b]).sum())
+            });
+            if let Some(top) = eigenvalues(&ctc).last() {
+                c0_bar = c0_bar.max(top.max(0.0).sqrt());
+            }
+        }
+    }
+    ObserverBounds {
+        c0_bar,
+        lambda1: 0.5 * lambda_min,
+        lambda2: 0.5 * lambda_max,
     }
 }

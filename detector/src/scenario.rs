@@ -36,7 +36,9 @@ fn default_plant_substeps() -> u32 {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ScenarioError {
     /// Neither a built-in name nor a readable file.
-    #[error("scenario `{name}` is neither a built-in scenario ({builtins}) nor a readable file: {message}")]
+    #[error(
+        "scenario `{name}` is neither a built-in scenario ({builtins}) nor a readable file: {message}"
+    )]
     NotFound {
         /// What was asked for.
         name: String,
@@ -46,18 +48,18 @@ pub enum ScenarioError {
         message: String,
     },
     /// The TOML is malformed, a key is missing or unknown, or a value has the wrong type.
-    #[error("scenario `{source}`: {message}")]
+    #[error("scenario `{scenario}`: {message}")]
     Parse {
         /// The scenario's name or path.
-        source: String,
+        scenario: String,
         /// The parser's message (with line, column and key).
         message: String,
     },
     /// A value is out of its range.
-    #[error("scenario `{source}`: `{key}` = {value}: {why}")]
+    #[error("scenario `{scenario}`: `{key}` = {value}: {why}")]
     Invalid {
         /// The scenario's name or path.
-        source: String,
+        scenario: String,
         /// The offending key, with its table (`controller.kp[1]`).
         key: String,
         /// Its value, as written.
@@ -171,18 +173,23 @@ impl Scenario {
         if let Some((name, text)) = BUILTIN.iter().find(|(name, _)| *name == name_or_path) {
             return Scenario::parse(text, name);
         }
-        let text = std::fs::read_to_string(name_or_path).map_err(|error| ScenarioError::NotFound {
-            name: name_or_path.to_owned(),
-            builtins: BUILTIN.iter().map(|(name, _)| *name).collect::<Vec<_>>().join(", "),
-            message: error.to_string(),
-        })?;
+        let text =
+            std::fs::read_to_string(name_or_path).map_err(|error| ScenarioError::NotFound {
+                name: name_or_path.to_owned(),
+                builtins: BUILTIN
+                    .iter()
+                    .map(|(name, _)| *name)
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                message: error.to_string(),
+            })?;
         Scenario::parse(&text, name_or_path)
     }
 
     /// Parses and validates TOML text; `source` names it in errors.
     pub fn parse(text: &str, source: &str) -> Result<Scenario, ScenarioError> {
         let scenario: Scenario = toml::from_str(text).map_err(|error| ScenarioError::Parse {
-            source: source.to_owned(),
+            scenario: source.to_owned(),
             message: error.to_string().trim_end().to_owned(),
         })?;
         scenario.validate(source)?;
@@ -192,7 +199,7 @@ impl Scenario {
     /// Checks every value's range; `source` names the scenario in errors.
     pub fn validate(&self, source: &str) -> Result<(), ScenarioError> {
         let invalid = |key: String, value: String, why: &str| ScenarioError::Invalid {
-            source: source.to_owned(),
+            scenario: source.to_owned(),
             key,
             value,
             why: why.to_owned(),
@@ -201,14 +208,22 @@ impl Scenario {
             if value.is_finite() && value > 0.0 {
                 Ok(())
             } else {
-                Err(invalid(key.to_owned(), value.to_string(), "must be a positive finite number"))
+                Err(invalid(
+                    key.to_owned(),
+                    value.to_string(),
+                    "must be a positive finite number",
+                ))
             }
         };
         let each = |key: &str, values: &[f64; 3], non_negative: bool| {
             for (i, &value) in values.iter().enumerate() {
                 let ok = value.is_finite() && (!non_negative || value >= 0.0);
                 if !ok {
-                    let why = if non_negative { "must be a finite number ≥ 0" } else { "must be finite" };
+                    let why = if non_negative {
+                        "must be a finite number ≥ 0"
+                    } else {
+                        "must be finite"
+                    };
                     return Err(invalid(format!("{key}[{i}]"), value.to_string(), why));
                 }
             }
@@ -217,7 +232,11 @@ impl Scenario {
         positive("duration", self.duration)?;
         positive("sample_rate_hz", self.sample_rate_hz)?;
         if !(1..=1000).contains(&self.plant_substeps) {
-            return Err(invalid("plant_substeps".into(), self.plant_substeps.to_string(), "must be 1 to 1000"));
+            return Err(invalid(
+                "plant_substeps".into(),
+                self.plant_substeps.to_string(),
+                "must be 1 to 1000",
+            ));
         }
         positive("plant.mass_scale", self.plant.mass_scale)?;
         each("controller.kp", &self.controller.kp, true)?;
@@ -236,7 +255,10 @@ impl Scenario {
         each("initial.velocity", &self.initial.velocity, false)?;
         for (_, _, segment) in self.trajectory.segments() {
             if let Some(label) = &segment.phase {
-                let printable = !label.is_empty() && label.chars().all(|c| c.is_alphanumeric() || " -_+/".contains(c));
+                let printable = !label.is_empty()
+                    && label
+                        .chars()
+                        .all(|c| c.is_alphanumeric() || " -_+/".contains(c));
                 if !printable {
                     return Err(invalid(
                         "trajectory.segment.phase".into(),
@@ -247,9 +269,13 @@ impl Scenario {
             }
         }
         for (i, force) in self.force.iter().enumerate() {
-            force
-                .validate()
-                .map_err(|error| invalid(format!("force[{i}]"), format!("{:?}", force.name), &error.to_string()))?;
+            force.validate().map_err(|error| {
+                invalid(
+                    format!("force[{i}]"),
+                    format!("{:?}", force.name),
+                    &error.to_string(),
+                )
+            })?;
         }
         Ok(())
     }
@@ -313,7 +339,10 @@ mod tests {
         let message = |from, to| ideal_with(from, to).unwrap_err().to_string();
         assert!(message("threshold = 8.0", "threshold = -8.0").contains("`detection.threshold`"));
         assert!(message("threshold = 8.0", "treshold = 8.0").contains("treshold"));
-        assert!(message("kd = [70.0, 70.0, 70.0]", "kd = [70.0, -1.0, 70.0]").contains("`controller.kd[1]`"));
+        assert!(
+            message("kd = [70.0, 70.0, 70.0]", "kd = [70.0, -1.0, 70.0]")
+                .contains("`controller.kd[1]`")
+        );
         assert!(message("plant_substeps = 2", "plant_substeps = 0").contains("`plant_substeps`"));
         assert!(message("end = 2.8", "end = 2.1").contains("`force[0]`"));
         assert!(message("duration = 13.0", "duration = \"long\"").contains("duration"));
@@ -322,7 +351,9 @@ mod tests {
 
     #[test]
     fn unknown_scenario_lists_the_builtins() {
-        let error = Scenario::load("no-such-scenario.toml").unwrap_err().to_string();
+        let error = Scenario::load("no-such-scenario.toml")
+            .unwrap_err()
+            .to_string();
         assert!(error.contains("ideal, uncertain, compliant"), "{error}");
     }
 }

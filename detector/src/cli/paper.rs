@@ -9,11 +9,13 @@ use std::path::PathBuf;
 
 /// Arguments of `detector paper`.
 #[derive(Debug, clap::Args)]
-#[command(after_help = "Runs the five variants of the paper's §5 (ideal × {observer, finite \
+#[command(
+    after_help = "Runs the five variants of the paper's §5 (ideal × {observer, finite \
 differences}, +5 % mass × {observer, finite differences}, compliant × observer) on the built-in \
 scenarios, writes each run's outputs (as `detector run`) into DIR/VARIANT/, writes DIR/report.md \
 with the figures and the detection table, the project's result beside the paper's cell by cell, \
-and prints that table. Nothing is written if a run fails.")]
+and prints that table. Nothing is written if a run fails."
+)]
 pub struct PaperArgs {
     /// Output folder.
     #[arg(long, value_name = "DIR", default_value = "out/paper")]
@@ -41,17 +43,32 @@ pub fn run(args: PaperArgs) -> anyhow::Result<()> {
     }
     let figure3 = detector::report::plot::velocity_error_svg(
         &[
-            ("ideal: reduced-order observer".to_owned(), outcomes[0].1.rows.as_slice()),
-            ("ideal: finite differences".to_owned(), outcomes[1].1.rows.as_slice()),
+            (
+                "ideal: reduced-order observer".to_owned(),
+                outcomes[0].1.rows.as_slice(),
+            ),
+            (
+                "ideal: finite differences".to_owned(),
+                outcomes[1].1.rows.as_slice(),
+            ),
         ],
         &outcomes[0].1.phases,
         detector::report::STARTUP_END,
     )?;
-    stage(&mut files, &args.out.join("velocity_error_ideal.svg"), figure3.as_bytes())?;
+    stage(
+        &mut files,
+        &args.out.join("velocity_error_ideal.svg"),
+        figure3.as_bytes(),
+    )?;
     let report = detector::report::markdown::paper_report(&setup, &table, &summaries, &PAPER);
     stage(&mut files, &args.out.join("report.md"), report.as_bytes())?;
-    files.commit().with_context(|| format!("writing into `{}`", args.out.display()))?;
-    print!("{}", text_table(&table));
-    println!("\nreport: {}", args.out.join("report.md").display());
-    Ok(())
+    files
+        .commit()
+        .with_context(|| format!("writing into `{}`", args.out.display()))?;
+    let report_path = args.out.join("report.md");
+    super::run::print_stdout(&format!(
+        "{}\nreport: {}\n",
+        text_table(&table),
+        report_path.display()
+    ))
 }

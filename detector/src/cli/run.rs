@@ -9,9 +9,11 @@ use std::path::PathBuf;
 
 /// Arguments of `detector run`.
 #[derive(Debug, clap::Args)]
-#[command(after_help = "Writes DIR/timeseries.csv (one row per sample), DIR/summary.json (pushes, \
+#[command(
+    after_help = "Writes DIR/timeseries.csv (one row per sample), DIR/summary.json (pushes, \
 events, false alarms, velocity error; also printed on stdout), DIR/velocity_error.svg (the paper's \
-Fig. 3) and DIR/detection.svg (Figs. 4/5/8). Nothing is written if the run fails.")]
+Fig. 3) and DIR/detection.svg (Figs. 4/5/8). Nothing is written if the run fails."
+)]
 pub struct RunArgs {
     /// A built-in scenario (`ideal`, `uncertain`, `compliant`) or the path of a scenario TOML
     /// file (see detector/scenarios/ideal.toml for every key).
@@ -52,14 +54,31 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     let out = args.out.unwrap_or_else(|| {
         let stem = std::path::Path::new(&args.scenario)
             .file_stem()
-            .map_or_else(|| scenario.name.clone(), |s| s.to_string_lossy().into_owned());
+            .map_or_else(
+                || scenario.name.clone(),
+                |s| s.to_string_lossy().into_owned(),
+            );
         PathBuf::from("out").join(format!("{stem}-{estimator}"))
     });
     let setup = Setup::new(args.model.parse()?)?;
     let outcome = setup.run(&scenario, estimator)?;
     let mut files = StagedFiles::new();
     let summary = stage_run(&mut files, &out, &outcome)?;
-    files.commit().with_context(|| format!("writing into `{}`", out.display()))?;
-    println!("{}", serde_json::to_string_pretty(&summary)?);
-    Ok(())
+    files
+        .commit()
+        .with_context(|| format!("writing into `{}`", out.display()))?;
+    print_stdout(&format!("{}\n", serde_json::to_string_pretty(&summary)?))
+}
+
+/// Writes `text` to stdout; a closed pipe (`detector run ideal | head`) is not an error.
+pub fn print_stdout(text: &str) -> anyhow::Result<()> {
+    use std::io::Write as _;
+    let mut stdout = std::io::stdout().lock();
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Err(error) if error.kind() != std::io::ErrorKind::BrokenPipe => Err(error.into()),
+        _ => Ok(()),
+    }
 }

@@ -64,8 +64,11 @@ pub enum EstimatorKind {
 
 impl EstimatorKind {
     /// Every estimator, in the order the command line lists them.
-    pub const ALL: [EstimatorKind; 3] =
-        [EstimatorKind::Observer, EstimatorKind::FiniteDifference, EstimatorKind::TrueVelocity];
+    pub const ALL: [EstimatorKind; 3] = [
+        EstimatorKind::Observer,
+        EstimatorKind::FiniteDifference,
+        EstimatorKind::TrueVelocity,
+    ];
 
     /// The name the command line and the reports use.
     pub fn name(self) -> &'static str {

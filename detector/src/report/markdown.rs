@@ -10,7 +10,12 @@ use std::fmt::Write as _;
 pub const PAPER_BOUNDS: (f64, f64, f64, f64) = (1.96239, 0.0473947, 59.0 / 32.0, 103.5);
 
 /// The whole report; `table` and `summaries` are in the order of `rows`.
-pub fn paper_report(setup: &Setup, table: &[(PaperRow, Vec<Cell>)], summaries: &[Summary], rows: &[PaperRow]) -> String {
+pub fn paper_report(
+    setup: &Setup,
+    table: &[(PaperRow, Vec<Cell>)],
+    summaries: &[Summary],
+    rows: &[PaperRow],
+) -> String {
     let mut out = String::new();
     let bounds = setup.bounds();
     let (c0, l1, l2, k0) = PAPER_BOUNDS;
@@ -29,15 +34,24 @@ pub fn paper_report(setup: &Setup, table: &[(PaperRow, Vec<Cell>)], summaries: &
     let _ = writeln!(out, "| λ₁ [kg·m²] | {:.7} | {l1} |", bounds.lambda1);
     let _ = writeln!(out, "| λ₂ [kg·m²] | {:.6} | {l2} (59/32) |", bounds.lambda2);
     let project_k0 = summaries.first().map_or(f64::NAN, |s| s.k0);
-    let _ = writeln!(out, "| k₀ = c̄₀(v_max + η)/(2λ₁), v_max = 4, η = 1 rad/s [1/s] | {project_k0:.2} | ≈ {k0} |\n");
+    let _ = writeln!(
+        out,
+        "| k₀ = c̄₀(v_max + η)/(2λ₁), v_max = 4, η = 1 rad/s [1/s] | {project_k0:.2} | ≈ {k0} |\n"
+    );
     let _ = writeln!(out, "## Detection (DESIGN §4)\n");
-    let _ = writeln!(out, "Each cell: the project's result · the paper's; **≠** marks a difference. A detection reads \
+    let _ = writeln!(
+        out,
+        "Each cell: the project's result · the paper's; **≠** marks a difference. A detection reads \
         \"✓ (in PHASE, +delay)\", the delay counted from the push's start. False alarms list the start of every \
-        incorrect event (one that begins neither during a push nor within 5/k_σ = 0.1 s after one).\n");
+        incorrect event (one that begins neither during a push nor within 5/k_σ = 0.1 s after one).\n"
+    );
     out.push_str(&markdown_table(table));
     let _ = writeln!(out, "\n## Runs\n");
-    let _ = writeln!(out, "| variant | events | false alarms | missed | ‖q̇ − q̇̂‖ rms / max after {} s [rad/s] | outputs |\n|---|---|---|---|---|---|",
-        summaries.first().map_or(0.0, |s| s.startup_end));
+    let _ = writeln!(
+        out,
+        "| variant | events | false alarms | missed | ‖q̇ − q̇̂‖ rms / max after {} s [rad/s] | outputs |\n|---|---|---|---|---|---|",
+        summaries.first().map_or(0.0, |s| s.startup_end)
+    );
     for (row, summary) in rows.iter().zip(summaries) {
         let folder = row.variant.folder;
         let _ = writeln!(
@@ -52,10 +66,23 @@ pub fn paper_report(setup: &Setup, table: &[(PaperRow, Vec<Cell>)], summaries: &
         );
     }
     let _ = writeln!(out, "\n## Figures\n");
-    let _ = writeln!(out, "Fig. 3, velocity-estimation error in the ideal case, observer (top) and finite differences (bottom):\n\n![Fig. 3](velocity_error_ideal.svg)\n");
-    for (row, figure) in rows.iter().zip(["Fig. 4", "Fig. 5", "Fig. 6 (top)", "Fig. 6 (bottom)", "Fig. 8"]) {
+    let _ = writeln!(
+        out,
+        "Fig. 3, velocity-estimation error in the ideal case, observer (top) and finite differences (bottom):\n\n![Fig. 3](velocity_error_ideal.svg)\n"
+    );
+    for (row, figure) in rows.iter().zip([
+        "Fig. 4",
+        "Fig. 5",
+        "Fig. 6 (top)",
+        "Fig. 6 (bottom)",
+        "Fig. 8",
+    ]) {
         let folder = row.variant.folder;
-        let _ = writeln!(out, "{figure}, {}:\n\n![{figure}]({folder}/detection.svg)\n", row.variant.label);
+        let _ = writeln!(
+            out,
+            "{figure}, {}:\n\n![{figure}]({folder}/detection.svg)\n",
+            row.variant.label
+        );
     }
     out
 }

@@ -43,7 +43,10 @@ pub enum ReportError {
 pub fn stage(files: &mut StagedFiles, path: &Path, contents: &[u8]) -> Result<(), ReportError> {
     files
         .write(path, contents)
-        .map_err(|source| ReportError::Io { path: path.display().to_string(), source })
+        .map_err(|source| ReportError::Io {
+            path: path.display().to_string(),
+            source,
+        })
 }
 
 /// Stages a run's outputs in `dir`: `timeseries.csv`, `summary.json`, `velocity_error.svg`
@@ -55,10 +58,21 @@ pub fn stage_run<const N: usize>(
 ) -> Result<Summary, ReportError> {
     let summary = Summary::of(outcome, STARTUP_END);
     let title = format!("{}, {}", outcome.scenario, outcome.estimator);
-    stage(files, &dir.join("timeseries.csv"), timeseries::to_csv(&outcome.rows, &outcome.phases).as_bytes())?;
-    stage(files, &dir.join("summary.json"), serde_json::to_string_pretty(&summary)?.as_bytes())?;
+    stage(
+        files,
+        &dir.join("timeseries.csv"),
+        timeseries::to_csv(&outcome.rows, &outcome.phases).as_bytes(),
+    )?;
+    stage(
+        files,
+        &dir.join("summary.json"),
+        serde_json::to_string_pretty(&summary)?.as_bytes(),
+    )?;
     let velocity = plot::velocity_error_svg(
-        &[(format!("{title}: velocity-estimation error ε = q̇ − q̇̂"), &outcome.rows)],
+        &[(
+            format!("{title}: velocity-estimation error ε = q̇ − q̇̂"),
+            &outcome.rows,
+        )],
         &outcome.phases,
         STARTUP_END,
     )?;

@@ -63,15 +63,41 @@ pub struct PaperRow {
 /// Column headings of the push columns, in the scenario's force order.
 pub const PUSH_COLUMNS: [&str; 4] = ["push B1 (x)", "push B2 (y,z)", "ramp D→E", "push F"];
 
-const STARTUP: AlarmWindow = AlarmWindow { text: "t≈0", from: 0.0, to: 0.5, at_least: 1 };
-const START_OF_C: AlarmWindow = AlarmWindow { text: "start of C", from: 4.0, to: 4.5, at_least: 1 };
-const SEVERAL_IN_G: AlarmWindow = AlarmWindow { text: "several in G", from: 11.0, to: 13.0 + 1e-9, at_least: 2 };
-const NEAR_8: AlarmWindow = AlarmWindow { text: "one near t = 8", from: 7.5, to: 8.5, at_least: 1 };
+const STARTUP: AlarmWindow = AlarmWindow {
+    text: "t≈0",
+    from: 0.0,
+    to: 0.5,
+    at_least: 1,
+};
+const START_OF_C: AlarmWindow = AlarmWindow {
+    text: "start of C",
+    from: 4.0,
+    to: 4.5,
+    at_least: 1,
+};
+const SEVERAL_IN_G: AlarmWindow = AlarmWindow {
+    text: "several in G",
+    from: 11.0,
+    to: 13.0 + 1e-9,
+    at_least: 2,
+};
+const NEAR_8: AlarmWindow = AlarmWindow {
+    text: "one near t = 8",
+    from: 7.5,
+    to: 8.5,
+    at_least: 1,
+};
 
 const fn yes(phase: Option<&'static str>) -> PaperPush {
-    PaperPush { detected: true, phase }
+    PaperPush {
+        detected: true,
+        phase,
+    }
 }
-const NO: PaperPush = PaperPush { detected: false, phase: None };
+const NO: PaperPush = PaperPush {
+    detected: false,
+    phase: None,
+};
 
 /// The five rows of DESIGN §4, as the paper reports them.
 pub const PAPER: [PaperRow; 5] = [
@@ -162,9 +188,15 @@ pub fn push_cell(detections: &Detections, index: usize, paper: PaperPush) -> Cel
     };
     let agrees = push.is_some_and(|p| {
         p.detected == paper.detected
-            && paper.phase.is_none_or(|phase| p.detected_in.as_deref() == Some(phase))
+            && paper
+                .phase
+                .is_none_or(|phase| p.detected_in.as_deref() == Some(phase))
     });
-    Cell { project, paper: paper_text, agrees }
+    Cell {
+        project,
+        paper: paper_text,
+        agrees,
+    }
 }
 
 /// The project's false-alarm cell: the start time and phase of every incorrect event.
@@ -183,15 +215,21 @@ pub fn false_alarm_cell(detections: &Detections, paper: &PaperRow) -> Cell {
         .false_alarms
         .iter()
         .all(|w| incorrect.iter().filter(|e| in_window(w, e.start)).count() >= w.at_least);
-    let none_outside =
-        incorrect.iter().all(|e| paper.false_alarms.iter().any(|w| in_window(w, e.start)));
-    Cell { project, paper: paper.false_alarms_text.to_owned(), agrees: windows_hold && none_outside }
+    let none_outside = incorrect
+        .iter()
+        .all(|e| paper.false_alarms.iter().any(|w| in_window(w, e.start)));
+    Cell {
+        project,
+        paper: paper.false_alarms_text.to_owned(),
+        agrees: windows_hold && none_outside,
+    }
 }
 
 /// The five cells of one row, pushes then false alarms.
 pub fn row_cells(detections: &Detections, paper: &PaperRow) -> Vec<Cell> {
-    let mut cells: Vec<Cell> =
-        (0..4).map(|i| push_cell(detections, i, paper.pushes[i])).collect();
+    let mut cells: Vec<Cell> = (0..4)
+        .map(|i| push_cell(detections, i, paper.pushes[i]))
+        .collect();
     cells.push(false_alarm_cell(detections, paper));
     cells
 }
@@ -221,13 +259,26 @@ pub fn markdown_table(rows: &[(PaperRow, Vec<Cell>)]) -> String {
 /// The comparison as plain text for a terminal: one block per variant, one line per column.
 pub fn text_table(rows: &[(PaperRow, Vec<Cell>)]) -> String {
     let mut out = String::new();
-    let headings: Vec<&str> = PUSH_COLUMNS.iter().copied().chain(["false alarms"]).collect();
+    let headings: Vec<&str> = PUSH_COLUMNS
+        .iter()
+        .copied()
+        .chain(["false alarms"])
+        .collect();
     for (paper, cells) in rows {
         let agreeing = cells.iter().filter(|c| c.agrees).count();
-        let _ = writeln!(out, "{} ({agreeing}/{} cells agree with the paper)", paper.variant.label, cells.len());
+        let _ = writeln!(
+            out,
+            "{} ({agreeing}/{} cells agree with the paper)",
+            paper.variant.label,
+            cells.len()
+        );
         for (heading, cell) in headings.iter().zip(cells) {
             let mark = if cell.agrees { " " } else { "≠" };
-            let _ = writeln!(out, "  {mark} {heading:<14} project: {:<40} paper: {}", cell.project, cell.paper);
+            let _ = writeln!(
+                out,
+                "  {mark} {heading:<14} project: {:<40} paper: {}",
+                cell.project, cell.paper
+            );
         }
     }
     out

@@ -26,7 +26,11 @@ const WIDTH: u32 = 1100;
 const PANEL_HEIGHT: u32 = 230;
 /// Screen columns a curve is thinned to.
 const COLUMNS: usize = 1000;
-const AXIS_COLORS: [RGBColor; 3] = [RGBColor(31, 119, 180), RGBColor(255, 127, 14), RGBColor(44, 160, 44)];
+const AXIS_COLORS: [RGBColor; 3] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+];
 const CORRECT: RGBColor = RGBColor(0, 170, 0);
 
 /// One curve of a panel.
@@ -59,9 +63,15 @@ struct Panel {
 fn thin(points: impl Iterator<Item = (f64, f64)>, t_range: &Range<f64>) -> Vec<(f64, f64)> {
     let width = (t_range.end - t_range.start).max(f64::MIN_POSITIVE);
     let mut out = Vec::with_capacity(2 * COLUMNS + 2);
-    let mut column: Option<(usize, (f64, f64), (f64, f64))> = None;
+    // (screen column, lowest sample, highest sample) of the column being filled.
+    type Point = (f64, f64);
+    let mut column: Option<(usize, Point, Point)> = None;
     let flush = |out: &mut Vec<(f64, f64)>, low: (f64, f64), high: (f64, f64)| {
-        let (first, second) = if low.0 <= high.0 { (low, high) } else { (high, low) };
+        let (first, second) = if low.0 <= high.0 {
+            (low, high)
+        } else {
+            (high, low)
+        };
         out.push(first);
         if second != first {
             out.push(second);
@@ -92,18 +102,37 @@ fn thin(points: impl Iterator<Item = (f64, f64)>, t_range: &Range<f64>) -> Vec<(
     out
 }
 
+/// "start-up peak V UNIT clipped" when some value lies outside `range`, V the value of
+/// largest magnitude.
+fn clip_note(values: impl Iterator<Item = f64>, range: &Range<f64>, unit: &str) -> Option<String> {
+    let (outside, peak) = values.fold((false, 0.0f64), |(outside, peak), v| {
+        (
+            outside || !range.contains(&v),
+            if v.abs() > peak.abs() { v } else { peak },
+        )
+    });
+    outside.then(|| format!("start-up peak {peak:.2} {unit} clipped"))
+}
+
 /// A y range around every value, padded by 8 %, never empty.
 fn span(values: impl Iterator<Item = f64>) -> Range<f64> {
-    let (low, high) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| (l.min(v), h.max(v)));
+    let (low, high) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+        (l.min(v), h.max(v))
+    });
     if !low.is_finite() || !high.is_finite() {
         return -1.0..1.0;
     }
-    let pad = ((high - low) * 0.08).max(1e-3 * high.abs().max(low.abs())).max(1e-9);
+    let pad = ((high - low) * 0.08)
+        .max(1e-3 * high.abs().max(low.abs()))
+        .max(1e-9);
     (low - pad)..(high + pad)
 }
 
 fn draw_error<E: std::fmt::Debug>(figure: &str) -> impl Fn(E) -> PlotError + '_ {
-    move |error| PlotError { figure: figure.to_owned(), message: format!("{error:?}") }
+    move |error| PlotError {
+        figure: figure.to_owned(),
+        message: format!("{error:?}"),
+    }
 }
 
 /// Draws one panel into `area`.
@@ -162,7 +191,10 @@ fn draw_panel(
             .map_err(&error)?;
     }
     for curve in &panel.curves {
-        let clamped = curve.points.iter().map(|&(t, v)| (t, v.clamp(y_low, y_high)));
+        let clamped = curve
+            .points
+            .iter()
+            .map(|&(t, v)| (t, v.clamp(y_low, y_high)));
         chart
             .draw_series(LineSeries::new(clamped, curve.color.stroke_width(1)))
             .map_err(&error)?
@@ -179,7 +211,7 @@ fn draw_panel(
     if panel.curves.len() > 1 || !panel.stars.is_empty() {
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
+            .position(SeriesLabelPosition::LowerRight)
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK.mix(0.3))
             .draw()
@@ -194,14 +226,22 @@ fn star_shape(color: RGBColor) -> Polygon<(i32, i32)> {
         .map(|i| {
             let radius = if i % 2 == 0 { 7.0 } else { 3.0 };
             let angle = std::f64::consts::PI * (f64::from(i) / 5.0 - 0.5);
-            ((radius * angle.cos()).round() as i32, (radius * angle.sin()).round() as i32)
+            (
+                (radius * angle.cos()).round() as i32,
+                (radius * angle.sin()).round() as i32,
+            )
         })
         .collect();
     Polygon::new(points, color.filled())
 }
 
 /// Draws the panels one above the other into an SVG document.
-fn render(figure: &str, panels: &[Panel], t_range: &Range<f64>, phases: &[Phase]) -> Result<String, PlotError> {
+fn render(
+    figure: &str,
+    panels: &[Panel],
+    t_range: &Range<f64>,
+    phases: &[Phase],
+) -> Result<String, PlotError> {
     let mut svg = String::new();
     {
         let height = PANEL_HEIGHT * panels.len() as u32;
@@ -240,11 +280,13 @@ pub fn velocity_error_svg<const N: usize>(
                     points: thin(rows.iter().map(|row| (row.t, error(row, i))), &t_range),
                 })
                 .collect();
-            let settled = rows.iter().filter(|r| r.t >= settle).flat_map(|r| (0..N).map(move |i| error(r, i)));
+            let settled = rows
+                .iter()
+                .filter(|r| r.t >= settle)
+                .flat_map(|r| (0..N).map(move |i| error(r, i)));
             let y_range = span(settled.chain([0.0]));
-            let peak = rows.iter().flat_map(|r| (0..N).map(move |i| error(r, i))).fold(0.0f64, |m, e| m.max(e.abs()));
-            let clipped = (peak > y_range.end.max(-y_range.start))
-                .then(|| format!("start-up peak {peak:.2} rad/s clipped"));
+            let all = rows.iter().flat_map(|r| (0..N).map(move |i| error(r, i)));
+            let clipped = clip_note(all, &y_range, "rad/s");
             Panel {
                 title: title.clone(),
                 y_label: "ε [rad/s]".into(),
@@ -284,10 +326,14 @@ pub fn detection_svg<const N: usize>(
     };
     let position = axes("p", &|row| row.p_ee);
     let force = axes("f", &|row| row.f_ext);
-    let values = |curves: &[Curve]| curves.iter().flat_map(|c| c.points.iter().map(|p| p.1)).collect::<Vec<_>>();
+    let values = |curves: &[Curve]| {
+        curves
+            .iter()
+            .flat_map(|c| c.points.iter().map(|p| p.1))
+            .collect::<Vec<_>>()
+    };
     let settled_sigma = rows.iter().filter(|r| r.t >= settle).map(|r| r.sigma);
     let sigma_range = span(settled_sigma.chain([2.0 * threshold, -2.0 * threshold]));
-    let sigma_peak = rows.iter().fold(0.0f64, |m, r| m.max(r.sigma.abs()));
     let sigma_at = |t: f64| rows.iter().find(|r| r.t >= t).map_or(0.0, |r| r.sigma);
     let panels = vec![
         Panel {
@@ -309,7 +355,9 @@ pub fn detection_svg<const N: usize>(
             clipped: None,
         },
         Panel {
-            title: format!("energy residual σ, threshold ±ρ = ±{threshold} W, detections: green correct, black incorrect"),
+            title: format!(
+                "energy residual σ, threshold ±ρ = ±{threshold} W, detections: green correct, black incorrect"
+            ),
             y_label: "σ [W]".into(),
             curves: vec![Curve {
                 label: "σ".into(),
@@ -317,9 +365,15 @@ pub fn detection_svg<const N: usize>(
                 points: thin(rows.iter().map(|r| (r.t, r.sigma)), &t_range),
             }],
             horizontal: vec![threshold, -threshold],
-            stars: events.iter().map(|e| Star { t: e.start, value: sigma_at(e.start), correct: e.correct }).collect(),
-            clipped: (sigma_peak > sigma_range.end.max(-sigma_range.start))
-                .then(|| format!("start-up peak {sigma_peak:.0} W clipped")),
+            stars: events
+                .iter()
+                .map(|e| Star {
+                    t: e.start,
+                    value: sigma_at(e.start),
+                    correct: e.correct,
+                })
+                .collect(),
+            clipped: clip_note(rows.iter().map(|r| r.sigma), &sigma_range, "W"),
             y_range: sigma_range,
         },
         Panel {

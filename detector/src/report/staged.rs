@@ -19,9 +19,15 @@ impl StagedFiles {
 
     /// Writes `contents` to a temporary for `path`, creating its folder if needed.
     pub fn write(&mut self, path: &Path, contents: &[u8]) -> std::io::Result<()> {
-        let folder = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+        let folder = path
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
         std::fs::create_dir_all(folder)?;
-        let name = path.file_name().map(|n| n.to_string_lossy()).unwrap_or_default();
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy())
+            .unwrap_or_default();
         let temporary = folder.join(format!(".{name}.partial"));
         std::fs::write(&temporary, contents)?;
         self.staged.push((temporary, path.to_path_buf()));

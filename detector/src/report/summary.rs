@@ -61,8 +61,17 @@ pub fn velocity_error<const N: usize>(outcome: &RunOutcome<N>, from: f64) -> Err
         let e: f64 = (0..N).map(|i| (r.qd[i] - r.qd_hat[i]).powi(2)).sum();
         e.sqrt()
     });
-    let (count, sum_sq, max) = errors.fold((0usize, 0.0, 0.0f64), |(n, s, m), e| (n + 1, s + e * e, m.max(e)));
-    ErrorStats { rms: if count == 0 { 0.0 } else { (sum_sq / count as f64).sqrt() }, max }
+    let (count, sum_sq, max) = errors.fold((0usize, 0.0, 0.0f64), |(n, s, m), e| {
+        (n + 1, s + e * e, m.max(e))
+    });
+    ErrorStats {
+        rms: if count == 0 {
+            0.0
+        } else {
+            (sum_sq / count as f64).sqrt()
+        },
+        max,
+    }
 }
 
 impl Summary {

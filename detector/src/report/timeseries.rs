@@ -29,7 +29,14 @@ pub fn to_csv<const N: usize>(rows: &[Row<N>], phases: &[Phase]) -> String {
     for row in rows {
         // Writing into a String cannot fail.
         let _ = write!(out, "{},{}", row.t, phase_at(phases, row.t));
-        for values in [&row.q, &row.qd, &row.qd_hat, &row.q_d, &row.tau_m, &row.tau_ext] {
+        for values in [
+            &row.q,
+            &row.qd,
+            &row.qd_hat,
+            &row.q_d,
+            &row.tau_m,
+            &row.tau_ext,
+        ] {
             for v in values {
                 let _ = write!(out, ",{v}");
             }
@@ -67,7 +74,11 @@ mod tests {
             r: [11.0; 3],
             collision: true,
         };
-        let phases = [Phase { label: "A".into(), start: 0.0, end: 1.0 }];
+        let phases = [Phase {
+            label: "A".into(),
+            start: 0.0,
+            end: 1.0,
+        }];
         let csv = to_csv(&[row], &phases);
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(lines.len(), 2);
