@@ -9,7 +9,10 @@ fn main() -> ExitCode {
     let out_dir = PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR"));
     let robots = Path::new("robots");
     println!("cargo:rerun-if-changed={}", robots.display());
-    println!("cargo:rerun-if-env-changed={}", dynamics_gen::GENERATED_DIR_ENV);
+    println!(
+        "cargo:rerun-if-env-changed={}",
+        dynamics_gen::GENERATED_DIR_ENV
+    );
     println!("cargo:rerun-if-env-changed=SYMDYN_GEN_REPORT");
     match run(robots, &out_dir) {
         Ok(()) => ExitCode::SUCCESS,
