@@ -1,10 +1,211 @@
-//! `detector eval`: one state through a dynamics model, printed as JSON.
+//! `detector eval`: one state through a dynamics model, printed as JSON (DESIGN §5).
+
+use std::path::Path;
+
+use anyhow::{Context, anyhow, bail};
+use dynamics::description::RobotDescription;
+use dynamics::{DynamicNewtonEuler, robots};
+use serde::Serialize;
 
 /// Arguments of `detector eval`.
 #[derive(Debug, clap::Args)]
-pub struct EvalArgs {}
+pub struct EvalArgs {
+    /// Joint positions q, comma-separated, one per joint [rad or m] (default: all zero).
+    #[arg(long, value_name = "Q1,Q2,..", allow_hyphen_values = true)]
+    q: Option<String>,
+    /// Joint velocities q̇, comma-separated, one per joint [rad/s or m/s] (default: all zero).
+    #[arg(long, value_name = "D1,D2,..", allow_hyphen_values = true)]
+    qd: Option<String>,
+    /// A built-in robot (elbow3r) or the path of a robot description file (.toml).
+    #[arg(long, value_name = "NAME|FILE", default_value = "elbow3r")]
+    robot: String,
+    /// `generated` (closed forms built in at compile time) or `newton-euler` (the generic
+    /// recursions, any description).
+    #[arg(long, value_name = "MODEL", default_value = Model::NewtonEuler.name())]
+    model: String,
+    /// Multiply every link's mass and inertia tensor by S (same geometry).
+    #[arg(
+        long,
+        value_name = "S",
+        default_value = "1",
+        allow_hyphen_values = true
+    )]
+    mass_scale: String,
+}
+
+/// Which path computes the dynamics.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Model {
+    Generated,
+    NewtonEuler,
+}
+
+impl Model {
+    const ALL: [Model; 2] = [Model::Generated, Model::NewtonEuler];
+
+    const fn name(self) -> &'static str {
+        match self {
+            Model::Generated => "generated",
+            Model::NewtonEuler => "newton-euler",
+        }
+    }
+
+    fn parse(text: &str) -> anyhow::Result<Model> {
+        Model::ALL
+            .into_iter()
+            .find(|m| m.name() == text)
+            .ok_or_else(|| {
+                anyhow!("--model: unknown model `{text}`; expected `generated` or `newton-euler`")
+            })
+    }
+}
+
+/// What `eval` prints: every quantity of one state (DESIGN §5), matrices by rows.
+#[allow(non_snake_case, reason = "the keys are the paper's names M, C, U, ...")]
+#[derive(Debug, Serialize)]
+struct Output {
+    model: &'static str,
+    robot: String,
+    M: Vec<Vec<f64>>,
+    C: Vec<Vec<f64>>,
+    g: Vec<f64>,
+    T: f64,
+    U: f64,
+    p: Vec<f64>,
+    beta: Vec<f64>,
+}
 
 /// Runs `detector eval`.
-pub fn run(_args: EvalArgs) -> anyhow::Result<()> {
-    anyhow::bail!("`eval` is not implemented yet")
+pub fn run(args: EvalArgs) -> anyhow::Result<()> {
+    let model = Model::parse(&args.model)?;
+    let scale = parse_mass_scale(&args.mass_scale)?;
+    let robot = load_robot(&args.robot)?
+        .with_mass_scale(scale)
+        .map_err(|e| anyhow!("--mass-scale: {e}"))?;
+    let q = parse_values("--q", args.q.as_deref(), &robot)?;
+    let qd = parse_values("--qd", args.qd.as_deref(), &robot)?;
+    let output = match model {
+        Model::NewtonEuler => newton_euler(&robot, &q, &qd)?,
+        Model::Generated => bail!(
+            "--model generated: the generated models are not built yet; use --model newton-euler"
+        ),
+    };
+    let finite = [output.T, output.U]
+        .iter()
+        .chain(output.M.iter().flatten())
+        .chain(output.C.iter().flatten())
+        .chain(output.g.iter().chain(&output.p).chain(&output.beta))
+        .all(|x| x.is_finite());
+    if !finite {
+        bail!("the state --q/--qd is too large: the dynamics overflow f64");
+    }
+    println!("{}", serde_json::to_string(&output)?);
+    Ok(())
+}
+
+/// The generic recursions on any description (its masses already scaled).
+fn newton_euler(robot: &RobotDescription, q: &[f64], qd: &[f64]) -> anyhow::Result<Output> {
+    let all = DynamicNewtonEuler::new(robot).evaluate(q, qd)?;
+    let n = robot.dof();
+    let rows = |a: &faer::Mat<f64>| -> Vec<Vec<f64>> {
+        (0..n)
+            .map(|i| (0..n).map(|j| a[(i, j)]).collect())
+            .collect()
+    };
+    let column = |v: &faer::Col<f64>| -> Vec<f64> { (0..n).map(|i| v[i]).collect() };
+    Ok(Output {
+        model: Model::NewtonEuler.name(),
+        robot: robot.name.clone(),
+        M: rows(&all.m),
+        C: rows(&all.c),
+        g: column(&all.g),
+        T: all.t,
+        U: all.u,
+        p: column(&all.p),
+        beta: column(&all.beta),
+    })
+}
+
+/// A built-in robot by name, or a description file by path.
+fn load_robot(robot: &str) -> anyhow::Result<RobotDescription> {
+    if let Some(description) = robots::builtin(robot) {
+        return Ok(description);
+    }
+    let path = Path::new(robot);
+    if !(robot.ends_with(".toml") || path.exists()) {
+        let names: Vec<&str> = robots::names().collect();
+        bail!(
+            "--robot: unknown robot `{robot}`; built-in robots: {}; or give the path of a .toml description file",
+            names.join(", ")
+        );
+    }
+    let source = std::fs::read_to_string(path)
+        .with_context(|| format!("--robot: cannot read {}", path.display()))?;
+    RobotDescription::parse(&robot_name(path), &source, robot).map_err(|e| anyhow!("--robot: {e}"))
+}
+
+/// The robot's name from a file stem that need not be an identifier (`my-arm.toml` →
+/// `my_arm`): lowercase, other characters as `_`, starting with a letter.
+fn robot_name(path: &Path) -> String {
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().to_lowercase())
+        .unwrap_or_default();
+    let name: String = stem
+        .chars()
+        .map(|c| {
+            if c.is_ascii_lowercase() || c.is_ascii_digit() {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if name.starts_with(|c: char| c.is_ascii_lowercase()) {
+        name
+    } else {
+        format!("robot_{name}")
+    }
+}
+
+/// One finite number per joint of `robot` from `--flag V1,V2,..`; all zero when absent.
+fn parse_values(
+    flag: &str,
+    text: Option<&str>,
+    robot: &RobotDescription,
+) -> anyhow::Result<Vec<f64>> {
+    let n = robot.dof();
+    let Some(text) = text else {
+        return Ok(vec![0.0; n]);
+    };
+    let values = text
+        .split(',')
+        .enumerate()
+        .map(|(i, item)| {
+            let item = item.trim();
+            match item.parse::<f64>() {
+                Ok(x) if x.is_finite() => Ok(x),
+                _ => Err(anyhow!(
+                    "{flag}: value {} is `{item}`, not a finite number",
+                    i + 1
+                )),
+            }
+        })
+        .collect::<anyhow::Result<Vec<f64>>>()?;
+    if values.len() != n {
+        bail!(
+            "{flag}: expected {n} comma-separated values (robot `{}` has {n} joints), got {} in `{text}`",
+            robot.name,
+            values.len()
+        );
+    }
+    Ok(values)
+}
+
+/// `--mass-scale S`: a positive finite number.
+fn parse_mass_scale(text: &str) -> anyhow::Result<f64> {
+    match text.trim().parse::<f64>() {
+        Ok(s) if s.is_finite() && s > 0.0 => Ok(s),
+        _ => bail!("--mass-scale: must be a positive finite number, got `{text}`"),
+    }
 }
