@@ -63,16 +63,17 @@ fn link_inertia(joint: &JointConstants, axes: [Vec3; 3], origin: Vec3) -> Spatia
     let com = add(origin, rotate(joint.com));
     // R I_c: its columns are R times the columns of I_c (I_c is symmetric, so its rows).
     let r_i = joint.inertia.map(rotate);
-    let mut rotational = [[0.0; 3]; 3];
     let c2 = dot(com, com);
-    for (a, row) in rotational.iter_mut().enumerate() {
-        for (b, entry) in row.iter_mut().enumerate() {
-            // (R I_c Rᵀ)_ab = Σ_k (R I_c)_ak R_bk, column k of R I_c being r_i[k].
-            let rotated = r_i[0][a] * axes[0][b] + r_i[1][a] * axes[1][b] + r_i[2][a] * axes[2][b];
-            let steiner = joint.mass * (if a == b { c2 } else { 0.0 } - com[a] * com[b]);
-            *entry = rotated + steiner;
-        }
-    }
+    // (R I_c Rᵀ)_ab = Σ_k (R I_c)_ak R_bk, column k of R I_c being r_i[k]; then Steiner's
+    // m(|c|² δ_ab − c_a c_b). Symmetric: the upper triangle, mirrored.
+    let entry = |a: usize, b: usize| {
+        let rotated = r_i[0][a] * axes[0][b] + r_i[1][a] * axes[1][b] + r_i[2][a] * axes[2][b];
+        let steiner = joint.mass * (if a == b { c2 } else { 0.0 } - com[a] * com[b]);
+        rotated + steiner
+    };
+    let (xx, yy, zz) = (entry(0, 0), entry(1, 1), entry(2, 2));
+    let (xy, xz, yz) = (entry(0, 1), entry(0, 2), entry(1, 2));
+    let rotational = [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]];
     SpatialInertia {
         mass: joint.mass,
         first_moment: scale(joint.mass, com),

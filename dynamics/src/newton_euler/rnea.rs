@@ -47,10 +47,10 @@ pub(crate) fn inverse_dynamics(
 /// Gravity torque g(q) [N·m or N]: the Newton–Euler recursion with q̇ = q̈ = 0, where every
 /// link's acceleration is the base's (0, −g₀), so g_i = s_iᵀ Σ_{k≥i} I_k (0, −g₀).
 pub(crate) fn gravity(poses: &[LinkPose], gravity: Vec3, g: &mut [f64]) {
-    let base = gravity_as_base_acceleration(gravity);
+    let base = gravity_as_base_acceleration(gravity).lin;
     let mut total = Force::ZERO;
     for (pose, g) in poses.iter().zip(g.iter_mut()).rev() {
-        total = total.add(pose.inertia.apply(base));
+        total = total.add(pose.inertia.apply_linear(base));
         *g = pose.axis.dot(total);
     }
 }

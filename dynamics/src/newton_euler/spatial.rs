@@ -133,6 +133,15 @@ impl SpatialInertia {
         }
     }
 
+    /// `I (0, a)`: the force that gives the body the linear acceleration `a` at the base origin
+    /// without angular velocity or acceleration, `(h × a, m a)`.
+    pub(crate) fn apply_linear(&self, a: Vec3) -> Force {
+        Force {
+            ang: cross(self.first_moment, a),
+            lin: scale(self.mass, a),
+        }
+    }
+
     /// `I v`: the momentum of the body moving with `v` (or the force that accelerates it by
     /// `v`): `(J ω + h × v_O, m v_O − h × ω)`.
     pub(crate) fn apply(&self, v: Motion) -> Force {
