@@ -74,6 +74,7 @@ fn elbow3r(c: &mut Criterion) {
     let newton_euler = NewtonEuler::<3>::new(&robot).expect("three joints");
     let states = states();
     let mut group = c.benchmark_group("elbow3r");
+    bench_model(&mut group, "generated", &dynamics::Elbow3R, &states);
     bench_model(&mut group, "newton-euler", &newton_euler, &states);
     group.finish();
 }

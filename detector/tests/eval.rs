@@ -217,6 +217,35 @@ fn a_bad_description_file_is_a_one_line_error_naming_file_joint_and_key() {
 }
 
 #[test]
-fn generated_models_are_not_built_yet() {
-    assert_rejected(&["--model", "generated"], "--model generated");
+fn generated_model_agrees_with_newton_euler() {
+    for extra in [&[][..], &["--mass-scale", "1.05"][..]] {
+        let mut args = vec!["--q", "0.3,-1.1,2.0", "--qd", "0.5,-0.5,1"];
+        args.extend_from_slice(extra);
+        let generic = json(&[&args[..], &["--model", "newton-euler"]].concat());
+        let closed_form = json(&[&args[..], &["--model", "generated"]].concat());
+        assert_eq!(closed_form["model"], "generated");
+        assert_close(
+            &matrix(&closed_form["M"]).concat(),
+            &matrix(&generic["M"]).concat(),
+        );
+        for key in ["g", "p", "beta"] {
+            assert_close(&vector(&closed_form[key]), &vector(&generic[key]));
+        }
+        for key in ["T", "U"] {
+            assert_close(
+                &[closed_form[key].as_f64().unwrap()],
+                &[generic[key].as_f64().unwrap()],
+            );
+        }
+    }
+}
+
+#[test]
+fn generated_model_of_a_robot_not_built_in_lists_the_built_in_ones() {
+    for robot in ["nope", "dynamics/robots/elbow3r.toml"] {
+        let args = ["--model", "generated", "--robot", robot];
+        for needle in ["--model generated", robot, "elbow3r", "newton-euler"] {
+            assert_rejected(&args, needle);
+        }
+    }
 }

@@ -376,7 +376,7 @@ pub fn expand_registry(entries: &[RegistryEntry]) -> TokenStream {
     let arms = entries.iter().map(|e| {
         let name = e.name;
         let ty = format_ident!("{}", e.type_name);
-        quote!(#name => Some(visitor.visit(&#ty)),)
+        quote!(#name => Some(visitor.visit(#ty)),)
     });
     quote! {
         #(#modules)*

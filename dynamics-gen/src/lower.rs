@@ -694,3 +694,61 @@ pub fn lower(kind: FunctionKind, forms: &Forms, symbols: &Symbols) -> Function {
     }
     best.expect("every function has a candidate").1
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn leaves(dag: &mut Dag) -> (Value, Value) {
+        (
+            dag.leaf(Node::Input(Input::Qd(0))),
+            dag.leaf(Node::Input(Input::Qd(1))),
+        )
+    }
+
+    #[test]
+    fn mul_by_zero_and_one_fold() {
+        let mut dag = Dag::default();
+        let (x, _) = leaves(&mut dag);
+        let (zero, one, minus_one) = (dag.constant(0.0), dag.constant(1.0), dag.constant(-1.0));
+        assert_eq!(dag.mul(x, one), x);
+        assert_eq!(dag.mul(one, x), x);
+        assert_eq!(dag.mul(x, minus_one), Value { neg: true, ..x });
+        assert_eq!(dag.mul(x, zero), zero);
+        assert_eq!(dag.add(x, zero), x);
+        let before = dag.len();
+        let two = dag.constant(2.0);
+        let three = dag.constant(3.0);
+        assert_eq!(dag.mul(two, three), dag.constant(6.0));
+        assert_eq!(dag.len(), before + 3, "constants fold without operations");
+    }
+
+    #[test]
+    fn negation_becomes_subtraction_and_shares_nodes() {
+        let mut dag = Dag::default();
+        let (x, y) = leaves(&mut dag);
+        let neg_y = Value { neg: true, ..y };
+        let difference = dag.add(x, neg_y);
+        assert_eq!(dag.node(difference.node), Node::Sub(x.node, y.node));
+        // y − x is the same node, negated.
+        let reverse = dag.sub(y, x);
+        assert_eq!(
+            reverse,
+            Value {
+                neg: true,
+                ..difference
+            }
+        );
+        // x·(−y) and −(x·y) are one node.
+        let product = dag.mul(x, y);
+        assert_eq!(
+            dag.mul(x, neg_y),
+            Value {
+                neg: true,
+                ..product
+            }
+        );
+        assert_eq!(dag.mul(y, x), product, "commutative operands are ordered");
+        assert_eq!(dag.sub(x, x), dag.constant(0.0));
+    }
+}

@@ -284,6 +284,21 @@ impl Factored {
         Rc::new(Factored::Const(c))
     }
 
+    /// The tree written out with the names of `symbols`, fully parenthesized below the top
+    /// (`c2*(qd1 + qd2)`), for tests and debugging.
+    pub fn display(&self, symbols: &Symbols) -> String {
+        let inner = |f: &Factored| match f {
+            Factored::Add(..) | Factored::Mul(..) => format!("({})", f.display(symbols)),
+            _ => f.display(symbols),
+        };
+        match self {
+            Factored::Const(c) => format!("{c}"),
+            Factored::Var(v) => symbols.name(*v).to_owned(),
+            Factored::Add(a, b) => format!("{} + {}", inner(a), inner(b)),
+            Factored::Mul(a, b) => format!("{}*{}", inner(a), inner(b)),
+        }
+    }
+
     /// Additions and multiplications of the tree on its own, not counting multiplications by
     /// −1 (they become subtractions).
     pub fn cost(&self) -> usize {

@@ -13,8 +13,11 @@ use crate::DynamicsModel;
 pub trait ModelVisitor {
     /// What the visit returns.
     type Output;
-    /// Called with the model.
-    fn visit<const N: usize, M: DynamicsModel<N>>(self, model: &M) -> Self::Output;
+    /// Called with the model (a zero-sized `Copy` value: its constants are in the code).
+    fn visit<const N: usize, M: DynamicsModel<N> + Copy + Send + Sync + 'static>(
+        self,
+        model: M,
+    ) -> Self::Output;
 }
 
 /// There is no built-in generated model of that name.
@@ -67,7 +70,10 @@ mod tests {
         struct Dof;
         impl ModelVisitor for Dof {
             type Output = usize;
-            fn visit<const N: usize, M: DynamicsModel<N>>(self, _model: &M) -> usize {
+            fn visit<const N: usize, M: DynamicsModel<N> + Copy + Send + Sync + 'static>(
+                self,
+                _model: M,
+            ) -> usize {
                 N
             }
         }

@@ -4,7 +4,8 @@ use std::path::Path;
 
 use anyhow::{Context, anyhow, bail};
 use dynamics::description::RobotDescription;
-use dynamics::{DynamicNewtonEuler, robots};
+use dynamics::generated::{self, ModelVisitor};
+use dynamics::{DynamicNewtonEuler, DynamicsModel, MassScaled, robots};
 use serde::Serialize;
 
 /// Arguments of `detector eval`.
@@ -79,16 +80,34 @@ struct Output {
 pub fn run(args: EvalArgs) -> anyhow::Result<()> {
     let model = Model::parse(&args.model)?;
     let scale = parse_mass_scale(&args.mass_scale)?;
-    let robot = load_robot(&args.robot)?
-        .with_mass_scale(scale)
-        .map_err(|e| anyhow!("--mass-scale: {e}"))?;
+    if model == Model::Generated && !generated::GENERATED_MODELS.contains(&args.robot.as_str()) {
+        bail!(
+            "--model generated: {}",
+            generated::UnknownModel {
+                name: args.robot.clone()
+            }
+        );
+    }
+    let robot = load_robot(&args.robot)?;
     let q = parse_values("--q", args.q.as_deref(), &robot)?;
     let qd = parse_values("--qd", args.qd.as_deref(), &robot)?;
     let output = match model {
-        Model::NewtonEuler => newton_euler(&robot, &q, &qd)?,
-        Model::Generated => bail!(
-            "--model generated: the generated models are not built yet; use --model newton-euler"
-        ),
+        Model::NewtonEuler => {
+            let robot = robot
+                .with_mass_scale(scale)
+                .map_err(|e| anyhow!("--mass-scale: {e}"))?;
+            newton_euler(&robot, &q, &qd)?
+        }
+        Model::Generated => {
+            let visitor = EvaluateGenerated {
+                robot: &robot.name,
+                q: &q,
+                qd: &qd,
+                scale,
+            };
+            generated::with_generated(&robot.name, visitor)
+                .map_err(|e| anyhow!("--model generated: {e}"))??
+        }
     };
     let finite = [output.T, output.U]
         .iter()
@@ -124,6 +143,40 @@ fn newton_euler(robot: &RobotDescription, q: &[f64], qd: &[f64]) -> anyhow::Resu
         p: column(&all.p),
         beta: column(&all.beta),
     })
+}
+
+/// Evaluates one state on the built-in generated model it is handed, masses scaled by
+/// [`MassScaled`] (every quantity is linear in the inertial parameters).
+struct EvaluateGenerated<'a> {
+    robot: &'a str,
+    q: &'a [f64],
+    qd: &'a [f64],
+    scale: f64,
+}
+
+impl ModelVisitor for EvaluateGenerated<'_> {
+    type Output = anyhow::Result<Output>;
+
+    fn visit<const N: usize, M: DynamicsModel<N> + Copy + Send + Sync + 'static>(
+        self,
+        model: M,
+    ) -> Self::Output {
+        let q: &[f64; N] = self.q.try_into()?;
+        let qd: &[f64; N] = self.qd.try_into()?;
+        let model = MassScaled::new(model, self.scale).map_err(|e| anyhow!("--mass-scale: {e}"))?;
+        let rows = |m: [[f64; N]; N]| m.iter().map(|row| row.to_vec()).collect();
+        Ok(Output {
+            model: Model::Generated.name(),
+            robot: self.robot.to_owned(),
+            M: rows(model.mass_matrix(q)),
+            C: rows(model.coriolis_matrix(q, qd)),
+            g: model.gravity(q).to_vec(),
+            T: model.kinetic_energy(q, qd),
+            U: model.potential_energy(q),
+            p: model.momentum(q, qd).to_vec(),
+            beta: model.beta(q, qd).to_vec(),
+        })
+    }
 }
 
 /// A built-in robot by name, or a description file by path.
