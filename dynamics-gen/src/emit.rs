@@ -34,7 +34,7 @@ pub struct ModelSpec<'a> {
     pub joint_kinds: Vec<&'static str>,
     /// The symbols of the programs.
     pub symbols: &'a Symbols,
-    /// The lowered functions, in [`FunctionKind::ALL`] order.
+    /// The lowered functions, in [`crate::lower::FunctionKind::ALL`] order.
     pub functions: &'a [Function],
 }
 
@@ -356,8 +356,8 @@ pub struct RegistryEntry<'a> {
 }
 
 /// The registry: one module per model including `OUT_DIR/{name}.rs`, the list of names, and
-/// `visit_generated`, which calls a [`dynamics::generated::ModelVisitor`]-style visitor with the
-/// model of a given name.
+/// `visit_generated`, which calls a `ModelVisitor` (defined by the including module, see
+/// `dynamics::generated`) with the model of a given name.
 pub fn expand_registry(entries: &[RegistryEntry]) -> TokenStream {
     let modules = entries.iter().map(|e| {
         let module = format_ident!("{}", e.name);

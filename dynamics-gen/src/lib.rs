@@ -1,241 +1,117 @@
 //! `dynamics-gen`: derives the closed-form rigid-body dynamics of a serial arm from its
-//! description and emits them as flattened, allocation-free Rust.
+//! description at build time and emits them as flattened, allocation-free Rust.
 //!
-//! Pipeline, one stage a module: [`description`] (parse and validate a robot description)
-//! → [`derive`] (exact closed forms over the [`symbolic`] engine) → [`simplify`] (shortest
-//! coordinates, factored form) → [`lower`] (common subexpressions, straight-line program,
-//! op counts) → [`emit`] (Rust source).
+//! # Using it for your own arm
+//!
+//! Put the description (the TOML format of [`description`], e.g. `robots/my_arm.toml`) in
+//! your crate, depend on `dynamics` and, as a build-dependency, on `dynamics-gen`, and call
+//! [`generate`] from `build.rs`:
+//!
+//! ```no_run
+//! // build.rs
+//! fn main() {
+//!     let out_dir = std::env::var_os("OUT_DIR").unwrap();
+//!     println!("cargo:rerun-if-changed=robots/my_arm.toml");
+//!     if let Err(e) = dynamics_gen::generate("robots/my_arm.toml", &out_dir) {
+//!         eprintln!("error: {e}"); // names the file and the key
+//!         std::process::exit(1);
+//!     }
+//! }
+//! ```
+//!
+//! and include the result, which defines `MyArm: dynamics::DynamicsModel<N>`:
+//!
+//! ```ignore
+//! mod my_arm {
+//!     include!(concat!(env!("OUT_DIR"), "/my_arm.rs"));
+//! }
+//! use dynamics::DynamicsModel;
+//! let m = my_arm::MyArm.mass_matrix(&[0.0; 3]);
+//! ```
+//!
+//! The same call works anywhere; here on a one-link pendulum written on the spot:
+//!
+//! ```
+//! let dir = std::env::temp_dir().join(format!("dynamics-gen-doc-{}", std::process::id()));
+//! std::fs::create_dir_all(&dir)?;
+//! let description = dir.join("pendulum.toml");
+//! std::fs::write(&description, r#"
+//!     gravity = [0.0, -9.81, 0.0]
+//!     [[joint]]
+//!     kind = "revolute"
+//!     a = 0.5
+//!     alpha = 0
+//!     d = 0.0
+//!     [joint.link]
+//!     mass = 2.0
+//!     com = [-0.25, 0.0, 0.0]
+//!     cylinder = { length = 0.5, radius = 0.02, axis = "x" }
+//! "#)?;
+//! let report = dynamics_gen::generate(&description, &dir)?;
+//! assert_eq!(report.type_name, "Pendulum");
+//! let source = std::fs::read_to_string(dir.join("pendulum.rs"))?;
+//! assert!(source.contains("impl ::dynamics::DynamicsModel<1> for Pendulum"));
+//! # std::fs::remove_dir_all(&dir)?;
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! Set `SYMDYN_GENERATED_DIR=some/folder` while building to get a copy of every generated
+//! file there.
+//!
+//! # How it works
+//!
+//! The pipeline has one stage a module:
+//!
+//! 1. [`description`]: parse and validate the DH chain and link inertias.
+//! 2. [`derive`](mod@crate::derive): link kinematics, Jacobians, M, U, g, the Christoffel-symbol C, T, p and β,
+//!    all as exact polynomials ([`symbolic`]) in sᵢ, cᵢ of the revolute joints, qᵢ of the
+//!    prismatic ones and q̇ᵢ, with big-rational coefficients taken from the shortest decimal
+//!    of each constant (0.4 is 2/5). Reducing sᵢ² → 1 − cᵢ² after every product keeps each
+//!    polynomial in a canonical normal form, so cancellation is exact: a π/2 twist folds to
+//!    0 and 1, a zero inertia entry produces no term, and Ṁ − C − Cᵀ is identically zero.
+//! 3. [`simplify`]: every polynomial is also rewritten over the cumulative angles of each run
+//!    of parallel revolute joints (θ₂, θ₂ + θ₃), a second canonical form, and the shorter
+//!    one kept; coefficients become `f64`, and a multivariate Horner scheme factors it.
+//! 4. [`lower`]: all outputs of one function go into one hash-consed DAG with signed
+//!    references (common subexpressions computed once, negations folded into subtractions,
+//!    factors 0 and ±1 gone); T, p and β may reuse M and C where that needs fewer
+//!    operations. The op count of each function is the number of live operations.
+//! 5. [`emit`]: `quote!` tokens, checked by `syn`, printed by `prettyplease`, behind an
+//!    `// @generated` header with the op counts. Sines and cosines are computed only for
+//!    the angles that occur, two at a time by `dynamics::trig::sin_cos2`.
+//!
+//! Without its default feature `codegen` the crate is only the description format (what a
+//! runtime crate needs): no syn, quote, prettyplease or big integers to compile.
+//!
+//! Fused multiply–add is not emitted: the default `x86_64` target has no FMA instruction,
+//! where `f64::mul_add` is a slow library call.
 
+#![allow(
+    clippy::needless_doctest_main,
+    reason = "the first example is a build script, whose `main` is the point"
+)]
+
+#[cfg(feature = "codegen")]
 pub mod derive;
 pub mod description;
+#[cfg(feature = "codegen")]
 pub mod emit;
+#[cfg(feature = "codegen")]
+mod generate;
+#[cfg(feature = "codegen")]
 pub mod lower;
+#[cfg(feature = "codegen")]
 pub mod simplify;
+#[cfg(feature = "codegen")]
 pub mod symbolic;
-
-use std::fmt;
-use std::path::{Path, PathBuf};
 
 pub use description::{
     Angle, Axis, DescriptionError, Inertia, Joint, JointKind, Link, RobotDescription,
 };
+#[cfg(feature = "codegen")]
+pub use generate::{
+    Error, GENERATED_DIR_ENV, Generated, Pipeline, Report, generate, generate_registry,
+    generate_source, pipeline,
+};
+#[cfg(feature = "codegen")]
 pub use lower::{FunctionKind, OpCount};
-
-/// The environment variable naming a folder that also receives a copy of every generated file.
-pub const GENERATED_DIR_ENV: &str = "SYMDYN_GENERATED_DIR";
-
-/// Why generation failed.
-#[derive(Debug, thiserror::Error)]
-pub enum Error {
-    /// The description is malformed.
-    #[error(transparent)]
-    Description(#[from] DescriptionError),
-    /// The description cannot be derived.
-    #[error("{file}: {source}")]
-    Derive {
-        /// The description.
-        file: String,
-        /// What went wrong.
-        source: derive::DeriveError,
-    },
-    /// The emitter produced code that does not parse (a bug in `dynamics-gen`).
-    #[error("{file}: internal error, the generated code does not parse: {source}")]
-    Emit {
-        /// The description.
-        file: String,
-        /// The parser's error.
-        source: syn::Error,
-    },
-    /// A file could not be written.
-    #[error("cannot write {path}: {source}")]
-    Write {
-        /// The file.
-        path: PathBuf,
-        /// The I/O error.
-        source: std::io::Error,
-    },
-}
-
-/// What was generated for one robot.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Report {
-    /// The robot's name (`elbow3r`).
-    pub name: String,
-    /// The generated type (`Elbow3R`).
-    pub type_name: String,
-    /// Number of joints.
-    pub dof: usize,
-    /// The description, as the header names it.
-    pub source_label: String,
-    /// Operation count of every generated function.
-    pub op_counts: Vec<(FunctionKind, OpCount)>,
-}
-
-impl fmt::Display for Report {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(
-            f,
-            "{} ({} joints) from {}:",
-            self.type_name, self.dof, self.source_label
-        )?;
-        for (kind, count) in &self.op_counts {
-            writeln!(f, "  {:<17} {count}", kind.name())?;
-        }
-        Ok(())
-    }
-}
-
-/// One generated model in memory.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Generated {
-    /// The Rust source of the model (to be `include!`d in a module of a crate that depends on
-    /// `dynamics`).
-    pub source: String,
-    /// Its op counts.
-    pub report: Report,
-}
-
-/// Everything the pipeline produced for one robot, for inspection and tests.
-pub struct Pipeline {
-    /// The exact closed forms.
-    pub derived: derive::Derived,
-    /// The simplifier, holding the symbols the programs use.
-    pub simplifier: simplify::Simplifier,
-    /// One straight-line program per function, in [`FunctionKind::ALL`] order.
-    pub functions: Vec<lower::Function>,
-}
-
-/// Runs derivation, simplification and lowering on `robot`.
-pub fn pipeline(robot: &RobotDescription) -> Result<Pipeline, derive::DeriveError> {
-    let derived = derive::derive(robot)?;
-    let simplifier = simplify::Simplifier::new(robot, &derived);
-    let forms = lower::Forms::new(&derived, &simplifier);
-    let functions = FunctionKind::ALL
-        .iter()
-        .map(|&kind| lower::lower(kind, &forms, &simplifier.symbols))
-        .collect();
-    Ok(Pipeline {
-        derived,
-        simplifier,
-        functions,
-    })
-}
-
-/// Generates the model of an in-memory description. `source_label` is what the header and
-/// messages call the description (`robots/elbow3r.toml`).
-pub fn generate_source(robot: &RobotDescription, source_label: &str) -> Result<Generated, Error> {
-    let p = pipeline(robot).map_err(|source| Error::Derive {
-        file: source_label.to_owned(),
-        source,
-    })?;
-    let type_name = robot.type_name();
-    let symbols = &p.simplifier.symbols;
-    let spec = emit::ModelSpec {
-        name: &robot.name,
-        type_name: &type_name,
-        source_label,
-        dof: robot.dof(),
-        joint_kinds: robot
-            .joints
-            .iter()
-            .map(|j| match j.kind {
-                JointKind::Revolute => "revolute",
-                JointKind::Prismatic => "prismatic",
-            })
-            .collect(),
-        symbols,
-        functions: &p.functions,
-    };
-    let source = emit::model_source(&spec).map_err(|source| Error::Emit {
-        file: source_label.to_owned(),
-        source,
-    })?;
-    let report = Report {
-        name: robot.name.clone(),
-        type_name,
-        dof: robot.dof(),
-        source_label: source_label.to_owned(),
-        op_counts: p
-            .functions
-            .iter()
-            .map(|f| (f.kind, f.op_count(symbols)))
-            .collect(),
-    };
-    Ok(Generated { source, report })
-}
-
-/// Generates the model of the description file `description` into `out_dir/{name}.rs`, the
-/// call a `build.rs` makes (`name` is the file stem, the type its UpperCamelCase, see
-/// [`RobotDescription::type_name`]). When the environment variable `SYMDYN_GENERATED_DIR`
-/// names a folder, the file is also written there.
-///
-/// The generated file is meant to be included in a crate that depends on `dynamics`:
-///
-/// ```ignore
-/// mod my_arm {
-///     include!(concat!(env!("OUT_DIR"), "/my_arm.rs"));
-/// }
-/// ```
-pub fn generate(description: impl AsRef<Path>, out_dir: impl AsRef<Path>) -> Result<Report, Error> {
-    let path = description.as_ref();
-    let robot = RobotDescription::load(path)?;
-    let label = source_label(path);
-    let generated = generate_source(&robot, &label)?;
-    write_output(
-        out_dir.as_ref(),
-        &format!("{}.rs", robot.name),
-        &generated.source,
-    )?;
-    Ok(generated.report)
-}
-
-/// Writes the registry of built-in models, `out_dir/models.rs` (see
-/// [`emit::expand_registry`]), for the models of `reports`.
-pub fn generate_registry(reports: &[Report], out_dir: impl AsRef<Path>) -> Result<(), Error> {
-    let mut entries: Vec<emit::RegistryEntry> = reports
-        .iter()
-        .map(|r| emit::RegistryEntry {
-            name: &r.name,
-            type_name: &r.type_name,
-            dof: r.dof,
-        })
-        .collect();
-    entries.sort_by(|a, b| a.name.cmp(b.name));
-    let source = emit::registry_source(&entries).map_err(|source| Error::Emit {
-        file: "models.rs".to_owned(),
-        source,
-    })?;
-    write_output(out_dir.as_ref(), "models.rs", &source)
-}
-
-fn write_output(out_dir: &Path, file: &str, contents: &str) -> Result<(), Error> {
-    let mut targets = vec![out_dir.to_path_buf()];
-    if let Some(dir) = std::env::var_os(GENERATED_DIR_ENV).filter(|d| !d.is_empty()) {
-        targets.push(PathBuf::from(dir));
-    }
-    for dir in targets {
-        let path = dir.join(file);
-        std::fs::create_dir_all(&dir)
-            .and_then(|()| std::fs::write(&path, contents))
-            .map_err(|source| Error::Write { path, source })?;
-    }
-    Ok(())
-}
-
-/// How a header names a description: a relative path as given (with `/`), an absolute one
-/// relative to the crate being built (`CARGO_MANIFEST_DIR`), or else its file name; never an
-/// absolute path, so the output is the same on every machine.
-fn source_label(path: &Path) -> String {
-    let relative = if path.is_absolute() {
-        std::env::var_os("CARGO_MANIFEST_DIR")
-            .and_then(|root| path.strip_prefix(root).ok().map(Path::to_path_buf))
-            .unwrap_or_else(|| PathBuf::from(path.file_name().unwrap_or_default()))
-    } else {
-        path.to_path_buf()
-    };
-    relative
-        .components()
-        .map(|c| c.as_os_str().to_string_lossy())
-        .collect::<Vec<_>>()
-        .join("/")
-}

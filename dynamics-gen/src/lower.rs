@@ -237,7 +237,7 @@ impl Outputs {
     }
 }
 
-/// The functions of [`crate::DynamicsModel`]-style models, in emission order.
+/// The functions of `dynamics::DynamicsModel`-style models, in emission order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum FunctionKind {
     /// M(q).

@@ -1,10 +1,11 @@
 //! The generated closed forms against the generic Newton–Euler path (`dynamics`): the compiled
-//! `Elbow3R`, and the lowered programs of a planar 2R and of seeded random 3–4 joint chains run
+//! `Elbow3R`, and the compiled `Planar2R`, and the lowered programs of seeded random 3–4 joint chains run
 //! by their interpreter. M, C q̇, Cᵀ q̇, g, T, U, p and β agree to a relative error of 1e-12.
 
 mod common;
 
 use common::{Interpreted, compare_models, random_chain, states};
+use dynamics::generated::Planar2R;
 use dynamics::{DynamicsModel, Elbow3R, NewtonEuler};
 use dynamics_gen::RobotDescription;
 
@@ -50,40 +51,22 @@ fn elbow3r_sanity_values_at_rest() {
 }
 
 #[test]
-fn planar_2r_matches_newton_euler() {
-    let robot = RobotDescription::parse(
-        "planar2r",
-        r#"
-gravity = [0.0, -9.81, 0.0]
-[[joint]]
-kind = "revolute"
-a = 0.7
-alpha = 0
-d = 0.0
-[joint.link]
-mass = 3.5
-com = [-0.35, 0.0, 0.0]
-cylinder = { length = 0.7, radius = 0.05, axis = "x" }
-[[joint]]
-kind = "revolute"
-a = 0.45
-alpha = 0
-d = 0.0
-[joint.link]
-mass = 1.25
-com = [-0.2, 0.01, 0.0]
-inertia = [[0.002, 0.0, 0.0], [0.0, 0.03, 0.0], [0.0, 0.0, 0.031]]
-"#,
-        "planar2r.toml",
-    )
+fn compiled_planar2r_matches_newton_euler() {
+    let robot = RobotDescription::load(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../dynamics/robots/planar2r.toml"
+    ))
     .expect("valid");
     let generic = NewtonEuler::<2>::new(&robot).expect("2 joints");
+    let states = states::<2>(&robot, 3, 10_000);
+    compare_models(&Planar2R, &generic, &states, TOL);
     compare_models(
         &Interpreted::<2>::new(&robot),
-        &generic,
-        &states::<2>(&robot, 3, 10_000),
-        TOL,
+        &Planar2R,
+        &states[..1000],
+        1e-14,
     );
+    common::assert_skew_property(&Planar2R, &states[..1000]);
 }
 
 fn random_chains_match<const N: usize>(seeds: std::ops::Range<u64>) {

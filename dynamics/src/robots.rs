@@ -3,7 +3,10 @@
 use crate::description::RobotDescription;
 
 /// Name and TOML source of every built-in description, `robots/NAME.toml`.
-pub const BUILTIN: &[(&str, &str)] = &[("elbow3r", include_str!("../robots/elbow3r.toml"))];
+pub const BUILTIN: &[(&str, &str)] = &[
+    ("elbow3r", include_str!("../robots/elbow3r.toml")),
+    ("planar2r", include_str!("../robots/planar2r.toml")),
+];
 
 /// The names of the built-in descriptions.
 pub fn names() -> impl Iterator<Item = &'static str> {

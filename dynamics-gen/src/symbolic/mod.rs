@@ -31,12 +31,12 @@ pub type AngleId = usize;
 /// What an angle is, at run time.
 #[derive(Debug, Clone, PartialEq)]
 pub enum AngleKind {
-    /// θᵢ = qᵢ + offset of revolute joint `joint` (0-based), `offset` [rad] not a multiple of
+    /// θᵢ = qᵢ + offset of revolute joint `joint` (0-based), `offset` \[rad\] not a multiple of
     /// π/2 (multiples of π/2 fold exactly during the derivation).
     Joint {
         /// 0-based joint index.
         joint: usize,
-        /// Constant offset added to qᵢ [rad], 0 when there is none.
+        /// Constant offset added to qᵢ \[rad\], 0 when there is none.
         offset: f64,
     },
     /// φ = Σ signₖ θₖ over a run of revolute joints with parallel axes (see
@@ -46,9 +46,9 @@ pub enum AngleKind {
         /// The joint angles and their signs (±1).
         terms: Vec<(AngleId, i8)>,
     },
-    /// A constant angle [rad] whose sine and cosine are not exact (a twist of 0.3 rad).
+    /// A constant angle \[rad\] whose sine and cosine are not exact (a twist of 0.3 rad).
     Constant {
-        /// Its value [rad].
+        /// Its value \[rad\].
         radians: f64,
     },
 }
@@ -73,7 +73,7 @@ pub enum VarKind {
     Sin(AngleId),
     /// cos of an angle.
     Cos(AngleId),
-    /// Position qᵢ of prismatic joint `i` (0-based) [m].
+    /// Position qᵢ of prismatic joint `i` (0-based) \[m\].
     Position(usize),
     /// Velocity q̇ᵢ of joint `i` (0-based) [rad/s] or [m/s].
     Velocity(usize),
