@@ -2,6 +2,7 @@
 //! momentum residual r (eq. 15) and a reduced-order velocity observer (eq. 19).
 #![warn(missing_docs)]
 
+pub mod bounds;
 pub mod control;
 pub mod cycle;
 pub mod detection;
