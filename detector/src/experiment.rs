@@ -2,6 +2,9 @@
 //! joint space, the true plant (the nominal model with the scenario's mass scale), the digital
 //! detector cycle with the chosen velocity estimator, and the detections found in the result.
 
+use crate::bounds::{
+    BoundsError, DEFAULT_GRID_POINTS, JointSpace, ObserverBounds, observer_bounds,
+};
 use crate::control::{FeedbackLinearization, Reference};
 use crate::cycle::DetectorCycle;
 use crate::detection::{Detections, Phase, detect};
@@ -88,12 +91,6 @@ pub struct RunOutcome<const N: usize> {
     pub rows: Vec<Row<N>>,
     /// Events and pushes.
     pub detections: Detections,
-}
-
-/// Eq. 23: k₀ = c̄₀ (v_max + η) / (2λ₁), with c̄₀ [kg·m²] the bound ‖C(q, q̇)‖ ≤ c̄₀‖q̇‖ and
-/// λ₁ [kg·m²] = min_q λ_min(M(q))/2; v_max, η [rad/s]. Returns k₀ [1/s].
-pub fn observer_gain(c0_bar: f64, lambda1: f64, v_max: f64, eta: f64) -> f64 {
-    c0_bar * (v_max + eta) / (2.0 * lambda1)
 }
 
 /// Runs `scenario` with the velocity estimator `estimator`, the nominal dynamics `model`
@@ -191,18 +188,6 @@ pub fn run<M: DynamicsModel<3> + Clone>(
     })
 }
 
-/// The observer bounds of DESIGN §3 for the nominal model: ‖C(q, q̇)‖ ≤ c̄₀‖q̇‖ and
-/// λ₁‖x‖² ≤ ½xᵀM(q)x ≤ λ₂‖x‖² (eqs. 2, 3, 5), all in kg·m².
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ObserverBounds {
-    /// c̄₀ [kg·m²].
-    pub c0_bar: f64,
-    /// λ₁ = min_q λ_min(M(q))/2 [kg·m²].
-    pub lambda1: f64,
-    /// λ₂ = max_q λ_max(M(q))/2 [kg·m²].
-    pub lambda2: f64,
-}
-
 /// Which dynamics model runs the controller, observer, residuals and plant.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ModelChoice {
@@ -253,7 +238,7 @@ pub struct Setup {
     choice: ModelChoice,
     nominal: Nominal,
     arm: ElbowArm,
-    bounds: ObserverBounds,
+    bounds: ObserverBounds<3>,
 }
 
 /// Why the shared setup could not be built (a broken built-in description or model).
@@ -274,9 +259,12 @@ impl Setup {
                     .map_err(|e| SetupError(e.to_string()))?,
             ),
         };
+        let space =
+            JointSpace::revolute(DEFAULT_GRID_POINTS).map_err(|e| SetupError(e.to_string()))?;
         let bounds = match &nominal {
-            Nominal::NewtonEuler(model) => compute_bounds(model),
-        };
+            Nominal::NewtonEuler(model) => observer_bounds(model, &space),
+        }
+        .map_err(|e| SetupError(format!("observer bounds: {e}")))?;
         Ok(Setup {
             choice,
             nominal,
@@ -291,7 +279,7 @@ impl Setup {
     }
 
     /// The observer bounds of the nominal model.
-    pub fn bounds(&self) -> &ObserverBounds {
+    pub fn bounds(&self) -> &ObserverBounds<3> {
         &self.bounds
     }
 
@@ -300,16 +288,15 @@ impl Setup {
         &self.arm
     }
 
-    /// The observer gain of `scenario`: its `observer.k0` if given, else eq. 23.
-    pub fn k0(&self, scenario: &Scenario) -> f64 {
-        scenario.observer.k0.unwrap_or_else(|| {
-            observer_gain(
-                self.bounds.c0_bar,
-                self.bounds.lambda1,
-                scenario.observer.v_max,
-                scenario.observer.eta,
-            )
-        })
+    /// The observer gain of `scenario` [1/s]: its `observer.k0` if given, else eq. 23,
+    /// k₀ = c̄₀(v_max + η)/(2λ₁) with the scenario's v_max and η.
+    pub fn k0(&self, scenario: &Scenario) -> Result<f64, BoundsError> {
+        match scenario.observer.k0 {
+            Some(k0) => Ok(k0),
+            None => self
+                .bounds
+                .k0(scenario.observer.v_max, scenario.observer.eta),
+        }
     }
 
     /// Runs `scenario` with `estimator` (see [`run`]).
@@ -318,62 +305,14 @@ impl Setup {
         scenario: &Scenario,
         estimator: EstimatorKind,
     ) -> Result<RunOutcome<3>, ExperimentError> {
-        let k0 = self.k0(scenario);
+        let k0 = self.k0(scenario).map_err(|error| ExperimentError::Setup {
+            scenario: scenario.name.clone(),
+            message: format!("observer gain: {error}"),
+        })?;
         match &self.nominal {
             Nominal::NewtonEuler(model) => {
                 run(scenario, estimator, model, self.model_name(), &self.arm, k0)
             }
         }
-    }
-}
-
-/// Interim grid search for the observer bounds over the joint space (to be replaced by the
-/// `bounds` module): λ(M) by faer's symmetric eigen-solver on a grid of every joint, c̄₀ as the
-/// largest ‖C(q, u)‖₂ over unit directions u on a coarser grid.
-fn compute_bounds<M: DynamicsModel<3>>(model: &M) -> ObserverBounds {
-    use faer::{Mat, Side};
-    let angle = |k: usize, n: usize| {
-        -std::f64::consts::PI + 2.0 * std::f64::consts::PI * k as f64 / n as f64
-    };
-    let eigenvalues = |a: &[[f64; 3]; 3]| -> Vec<f64> {
-        Mat::<f64>::from_fn(3, 3, |i, j| a[i][j])
-            .self_adjoint_eigenvalues(Side::Lower)
-            .unwrap_or_default()
-    };
-    let (mut lambda_min, mut lambda_max, mut c0_bar) = (f64::INFINITY, 0.0f64, 0.0f64);
-    let n = 24;
-    for (i, j, k) in (0..n).flat_map(|i| (0..n).flat_map(move |j| (0..n).map(move |k| (i, j, k)))) {
-        let q = [angle(i, n), angle(j, n), angle(k, n)];
-        let values = eigenvalues(&model.mass_matrix(&q));
-        if let (Some(low), Some(high)) = (values.first(), values.last()) {
-            lambda_min = lambda_min.min(*low);
-            lambda_max = lambda_max.max(*high);
-        }
-    }
-    let (n, directions) = (8, 200);
-    let golden = std::f64::consts::PI * (3.0 - 5.0f64.sqrt());
-    for (i, j, k) in (0..n).flat_map(|i| (0..n).flat_map(move |j| (0..n).map(move |k| (i, j, k)))) {
-        let q = [angle(i, n), angle(j, n), angle(k, n)];
-        for d in 0..directions {
-            let z = 1.0 - 2.0 * (d as f64 + 0.5) / directions as f64;
-            let radius = (1.0 - z * z).sqrt();
-            let u = [
-                radius * (golden * d as f64).cos(),
-                radius * (golden * d as f64).sin(),
-                z,
-            ];
-            let c = model.coriolis_matrix(&q, &u);
-            let ctc: [[f64; 3]; 3] = std::array::from_fn(|a| {
-                std::array::from_fn(|b| (0..3).map(|r| c[r][a] * c[r][b]).sum())
-            });
-            if let Some(top) = eigenvalues(&ctc).last() {
-                c0_bar = c0_bar.max(top.max(0.0).sqrt());
-            }
-        }
-    }
-    ObserverBounds {
-        c0_bar,
-        lambda1: 0.5 * lambda_min,
-        lambda2: 0.5 * lambda_max,
     }
 }

@@ -15,11 +15,21 @@ use dynamics::DynamicsModel;
 fn error_converges_exponentially_from_zero_estimate() {
     let setup = common::setup();
     let scenario = common::scenario("ideal");
-    let k0 = setup.k0(&scenario);
+    let k0 = setup.k0(&scenario).unwrap();
     let description = dynamics::robots::builtin("elbow3r").unwrap();
     let model = dynamics::NewtonEuler::<3>::new(&description).unwrap();
-    let q0 = setup.arm().inverse(&scenario.initial.position, scenario.initial.branch).unwrap();
-    let mut plant = Plant::new(model.clone(), *setup.arm(), State { q: q0, qd: scenario.initial.velocity });
+    let q0 = setup
+        .arm()
+        .inverse(&scenario.initial.position, scenario.initial.branch)
+        .unwrap();
+    let mut plant = Plant::new(
+        model.clone(),
+        *setup.arm(),
+        State {
+            q: q0,
+            qd: scenario.initial.velocity,
+        },
+    );
     let mut observer = ReducedOrderObserver::<3>::new(k0).unwrap();
     let no_force = ForceSchedule::default();
     let dt = 1e-3;
@@ -27,16 +37,30 @@ fn error_converges_exponentially_from_zero_estimate() {
     for k in 0..=200 {
         let t = f64::from(k) * dt;
         let state = *plant.state();
-        let qd_hat = observer.estimate(&Measurement { q: state.q, qd_true: state.qd }, dt);
-        let error = (0..3).map(|i| (state.qd[i] - qd_hat[i]).powi(2)).sum::<f64>().sqrt();
+        let qd_hat = observer.estimate(
+            &Measurement {
+                q: state.q,
+                qd_true: state.qd,
+            },
+            dt,
+        );
+        let error = (0..3)
+            .map(|i| (state.qd[i] - qd_hat[i]).powi(2))
+            .sum::<f64>()
+            .sqrt();
         let e0 = *initial_error.get_or_insert(error);
         let envelope = e0 * (-0.95 * k0 * t).exp() + 1e-4;
         assert!(error <= envelope, "‖ε({t})‖ = {error} above {envelope}");
         let tau = model.gravity(&state.q);
-        observer.input(&model.mcgt(&state.q, &qd_hat), &tau).unwrap();
+        observer
+            .input(&model.mcgt(&state.q, &qd_hat), &tau)
+            .unwrap();
         plant.advance(&no_force, &tau, t, t + dt, 4).unwrap();
     }
-    assert!(initial_error.unwrap() > 1.0, "starts from q̇(0) = (0.5, −0.5, 1) rad/s");
+    assert!(
+        initial_error.unwrap() > 1.0,
+        "starts from q̇(0) = (0.5, −0.5, 1) rad/s"
+    );
 }
 
 /// In the closed loop of the ideal run (τ_tot = τ_m + r, r starting from zero as well) the
@@ -46,9 +70,18 @@ fn error_converges_exponentially_from_zero_estimate() {
 fn closed_loop_start_up_settles_before_the_first_push() {
     let outcome = common::run("ideal", Observer);
     let initial = common::velocity_error(&outcome.rows[0]);
-    let settled = outcome.rows.iter().filter(|r| (0.1..2.2).contains(&r.t)).map(common::velocity_error);
+    let settled = outcome
+        .rows
+        .iter()
+        .filter(|r| (0.1..2.2).contains(&r.t))
+        .map(common::velocity_error);
     let worst = settled.fold(0.0, f64::max);
-    let at_01 = outcome.rows.iter().find(|r| r.t >= 0.1).map(common::velocity_error).unwrap();
+    let at_01 = outcome
+        .rows
+        .iter()
+        .find(|r| r.t >= 0.1)
+        .map(common::velocity_error)
+        .unwrap();
     assert!(at_01 <= 0.01 * initial);
     assert!(worst <= 0.02, "max ‖ε‖ = {worst} rad/s on [0.1, 2.2) s");
 }

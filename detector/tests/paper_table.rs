@@ -16,20 +16,36 @@ use detector::report::paper::{PAPER, row_cells};
 
 /// Start times [s] of the incorrect events.
 fn false_alarms(detections: &Detections) -> Vec<f64> {
-    detections.events.iter().filter(|e| !e.correct).map(|e| e.start).collect()
+    detections
+        .events
+        .iter()
+        .filter(|e| !e.correct)
+        .map(|e| e.start)
+        .collect()
 }
 
 /// (detected, phase of detection) of each push, in the scenario's order.
 fn pushes(detections: &Detections) -> Vec<(bool, Option<&str>)> {
-    detections.pushes.iter().map(|p| (p.detected, p.detected_in.as_deref())).collect()
+    detections
+        .pushes
+        .iter()
+        .map(|p| (p.detected, p.detected_in.as_deref()))
+        .collect()
 }
 
 /// Asserts that the only incorrect events start at the given instants (±5 ms).
 fn assert_false_alarms_at(detections: &Detections, expected: &[f64]) {
     let found = false_alarms(detections);
-    assert_eq!(found.len(), expected.len(), "false alarms at {found:?}, expected {expected:?}");
+    assert_eq!(
+        found.len(),
+        expected.len(),
+        "false alarms at {found:?}, expected {expected:?}"
+    );
     for (found, expected) in found.iter().zip(expected) {
-        assert!((found - expected).abs() <= 5e-3, "false alarm at {found} s, expected {expected} s");
+        assert!(
+            (found - expected).abs() <= 5e-3,
+            "false alarm at {found} s, expected {expected} s"
+        );
     }
 }
 
@@ -37,7 +53,15 @@ fn assert_false_alarms_at(detections: &Detections, expected: &[f64]) {
 fn ideal_observer_matches_the_paper_row() {
     let outcome = common::run("ideal", Observer);
     let d = &outcome.detections;
-    assert_eq!(pushes(d), [(false, None), (true, Some("B")), (true, Some("E")), (false, None)]);
+    assert_eq!(
+        pushes(d),
+        [
+            (false, None),
+            (true, Some("B")),
+            (true, Some("E")),
+            (false, None)
+        ]
+    );
     // Only the start-up transient (x̂₂(0) = 0 while q̇(0) ≠ 0).
     assert_false_alarms_at(d, &[0.007]);
     assert!(row_cells(d, &PAPER[0]).iter().all(|c| c.agrees));
@@ -47,7 +71,15 @@ fn ideal_observer_matches_the_paper_row() {
 fn ideal_finite_differences_detects_as_the_paper_with_fewer_false_alarms() {
     let outcome = common::run("ideal", FiniteDifference);
     let d = &outcome.detections;
-    assert_eq!(pushes(d), [(false, None), (true, Some("B")), (true, Some("E")), (false, None)]);
+    assert_eq!(
+        pushes(d),
+        [
+            (false, None),
+            (true, Some("B")),
+            (true, Some("E")),
+            (false, None)
+        ]
+    );
     // The paper: t≈0, start of C, several in G. Here: t≈0 and one at the end of G's half
     // circle (12 s), where the desired velocity drops from 0.94 m/s to rest.
     assert_false_alarms_at(d, &[0.001, 12.001]);
@@ -60,7 +92,15 @@ fn ideal_finite_differences_detects_as_the_paper_with_fewer_false_alarms() {
 fn uncertain_observer_matches_the_paper_row() {
     let outcome = common::run("uncertain", Observer);
     let d = &outcome.detections;
-    assert_eq!(pushes(d), [(false, None), (true, Some("B")), (true, Some("E")), (false, None)]);
+    assert_eq!(
+        pushes(d),
+        [
+            (false, None),
+            (true, Some("B")),
+            (true, Some("E")),
+            (false, None)
+        ]
+    );
     assert_false_alarms_at(d, &[0.007]);
     assert!(row_cells(d, &PAPER[2]).iter().all(|c| c.agrees));
 }
@@ -69,7 +109,15 @@ fn uncertain_observer_matches_the_paper_row() {
 fn uncertain_finite_differences_detects_as_the_paper_with_fewer_false_alarms() {
     let outcome = common::run("uncertain", FiniteDifference);
     let d = &outcome.detections;
-    assert_eq!(pushes(d), [(false, None), (true, Some("B")), (true, Some("E")), (false, None)]);
+    assert_eq!(
+        pushes(d),
+        [
+            (false, None),
+            (true, Some("B")),
+            (true, Some("E")),
+            (false, None)
+        ]
+    );
     // The paper: as ideal plus one near t = 8. Here: as ideal (t≈0 and 12 s).
     assert_false_alarms_at(d, &[0.001, 12.001]);
     let cells = row_cells(d, &PAPER[3]);
@@ -81,7 +129,15 @@ fn uncertain_finite_differences_detects_as_the_paper_with_fewer_false_alarms() {
 fn compliant_observer_detects_every_push_as_the_paper() {
     let outcome = common::run("compliant", Observer);
     let d = &outcome.detections;
-    assert_eq!(pushes(d), [(true, Some("B")), (true, Some("B")), (true, Some("E")), (true, Some("F"))]);
+    assert_eq!(
+        pushes(d),
+        [
+            (true, Some("B")),
+            (true, Some("B")),
+            (true, Some("E")),
+            (true, Some("F"))
+        ]
+    );
     assert_false_alarms_at(d, &[0.007]);
     assert!(row_cells(d, &PAPER[4]).iter().all(|c| c.agrees));
 }

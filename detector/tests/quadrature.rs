@@ -40,8 +40,15 @@ fn forward_euler_leaves_watts_where_the_trapezoidal_rule_leaves_milliwatts() {
     let mut scenario = common::scenario("ideal");
     scenario.force.clear();
     let outcome = common::setup().run(&scenario, TrueVelocity).unwrap();
-    let trapezoidal = outcome.rows.iter().map(|r| r.sigma.abs()).fold(0.0, f64::max);
-    let euler = forward_euler_sigma(&outcome).iter().map(|s| s.abs()).fold(0.0, f64::max);
+    let trapezoidal = outcome
+        .rows
+        .iter()
+        .map(|r| r.sigma.abs())
+        .fold(0.0, f64::max);
+    let euler = forward_euler_sigma(&outcome)
+        .iter()
+        .map(|s| s.abs())
+        .fold(0.0, f64::max);
     assert!(trapezoidal < 5e-3, "trapezoidal max |σ| = {trapezoidal} W");
     assert!(euler > 1.0, "forward Euler max |σ| = {euler} W");
 }
@@ -51,9 +58,19 @@ fn forward_euler_brings_back_the_papers_false_alarm_at_the_start_of_c() {
     let outcome = common::run("ideal", FiniteDifference);
     let threshold = outcome.threshold;
     let crosses_near = |sigma: &[f64], at: f64| {
-        outcome.rows.iter().zip(sigma).any(|(row, s)| (at..at + 0.05).contains(&row.t) && s.abs() >= threshold)
+        outcome
+            .rows
+            .iter()
+            .zip(sigma)
+            .any(|(row, s)| (at..at + 0.05).contains(&row.t) && s.abs() >= threshold)
     };
     let recorded: Vec<f64> = outcome.rows.iter().map(|r| r.sigma).collect();
-    assert!(!crosses_near(&recorded, 4.0), "the project's σ stays below ρ at the start of C");
-    assert!(crosses_near(&forward_euler_sigma(&outcome), 4.0), "forward Euler crosses ρ at the start of C");
+    assert!(
+        !crosses_near(&recorded, 4.0),
+        "the project's σ stays below ρ at the start of C"
+    );
+    assert!(
+        crosses_near(&forward_euler_sigma(&outcome), 4.0),
+        "forward Euler crosses ρ at the start of C"
+    );
 }

@@ -23,8 +23,17 @@ fn residual_floor(sample_rate_hz: f64) -> (f64, f64) {
     scenario.force.clear();
     scenario.sample_rate_hz = sample_rate_hz;
     let outcome = common::setup().run(&scenario, TrueVelocity).unwrap();
-    let sigma = outcome.rows.iter().map(|r| r.sigma.abs()).fold(0.0, f64::max);
-    let r = outcome.rows.iter().flat_map(|row| row.r).map(f64::abs).fold(0.0, f64::max);
+    let sigma = outcome
+        .rows
+        .iter()
+        .map(|r| r.sigma.abs())
+        .fold(0.0, f64::max);
+    let r = outcome
+        .rows
+        .iter()
+        .flat_map(|row| row.r)
+        .map(f64::abs)
+        .fold(0.0, f64::max);
     (sigma, r)
 }
 
@@ -34,7 +43,10 @@ fn true_velocity_leaves_only_a_second_order_discretization_error() {
     assert!(sigma_1k <= 5e-3, "max |σ| = {sigma_1k} W at 1 kHz");
     assert!(r_1k <= 1e-3, "max |r| = {r_1k} N·m at 1 kHz");
     let (sigma_2k, r_2k) = residual_floor(2000.0);
-    assert!(sigma_1k / sigma_2k >= 3.5, "σ: {sigma_1k} → {sigma_2k} W from 1 to 2 kHz");
+    assert!(
+        sigma_1k / sigma_2k >= 3.5,
+        "σ: {sigma_1k} → {sigma_2k} W from 1 to 2 kHz"
+    );
     assert!(r_1k / r_2k >= 3.5, "r: {r_1k} → {r_2k} N·m from 1 to 2 kHz");
 }
 
@@ -45,7 +57,8 @@ fn filtered_external_power(outcome: &RunOutcome<3>) -> Vec<f64> {
     let mut sigma_star = vec![0.0];
     for pair in outcome.rows.windows(2) {
         let previous = sigma_star[sigma_star.len() - 1];
-        let next = (previous * (1.0 - half) + half * (pair[0].p_ext + pair[1].p_ext)) / (1.0 + half);
+        let next =
+            (previous * (1.0 - half) + half * (pair[0].p_ext + pair[1].p_ext)) / (1.0 + half);
         sigma_star.push(next);
     }
     sigma_star
@@ -55,8 +68,11 @@ fn filtered_external_power(outcome: &RunOutcome<3>) -> Vec<f64> {
 fn with_the_observer_sigma_tracks_the_external_power() {
     let outcome = common::run("ideal", Observer);
     let sigma_star = filtered_external_power(&outcome);
-    let switches: Vec<f64> =
-        common::scenario("ideal").force.iter().flat_map(|f| [f.start, f.end]).collect();
+    let switches: Vec<f64> = common::scenario("ideal")
+        .force
+        .iter()
+        .flat_map(|f| [f.start, f.end])
+        .collect();
     let near_switch = |t: f64| switches.iter().any(|&s| (0.0..0.1).contains(&(t - s)));
     let (mut worst, mut worst_away) = (0.0f64, 0.0f64);
     for (row, star) in outcome.rows.iter().zip(&sigma_star) {
@@ -70,7 +86,10 @@ fn with_the_observer_sigma_tracks_the_external_power() {
         }
     }
     assert!(worst <= 5.0, "max |σ − σ*| = {worst} W after the start-up");
-    assert!(worst_away <= 0.5, "max |σ − σ*| = {worst_away} W away from force switches");
+    assert!(
+        worst_away <= 0.5,
+        "max |σ − σ*| = {worst_away} W away from force switches"
+    );
     // And σ* itself is what the pushes look like: B2 brings it beyond ρ.
     assert!(sigma_star.iter().any(|s| s.abs() > outcome.threshold));
 }

@@ -30,9 +30,13 @@ pub fn paper_report(
     );
     let _ = writeln!(out, "## Observer gain (eq. 23)\n");
     let _ = writeln!(out, "| quantity | project | paper |\n|---|---|---|");
-    let _ = writeln!(out, "| c̄₀ [kg·m²] | {:.6} | {c0} |", bounds.c0_bar);
-    let _ = writeln!(out, "| λ₁ [kg·m²] | {:.7} | {l1} |", bounds.lambda1);
-    let _ = writeln!(out, "| λ₂ [kg·m²] | {:.6} | {l2} (59/32) |", bounds.lambda2);
+    let _ = writeln!(out, "| c̄₀ [kg·m²] | {:.6} | {c0} |", bounds.c0_bar.value);
+    let _ = writeln!(out, "| λ₁ [kg·m²] | {:.7} | {l1} |", bounds.lambda1.value);
+    let _ = writeln!(
+        out,
+        "| λ₂ [kg·m²] | {:.6} | {l2} (59/32) |",
+        bounds.lambda2.value
+    );
     let project_k0 = summaries.first().map_or(f64::NAN, |s| s.k0);
     let _ = writeln!(
         out,

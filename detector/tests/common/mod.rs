@@ -20,10 +20,15 @@ pub fn scenario(name: &str) -> Scenario {
 
 /// Runs a built-in scenario with an estimator.
 pub fn run(name: &str, estimator: EstimatorKind) -> RunOutcome<3> {
-    setup().run(&scenario(name), estimator).expect("built-in scenarios run")
+    setup()
+        .run(&scenario(name), estimator)
+        .expect("built-in scenarios run")
 }
 
 /// ‖q̇ − q̇̂‖ [rad/s] of one row.
 pub fn velocity_error(row: &detector::simulation::Row<3>) -> f64 {
-    (0..3).map(|i| (row.qd[i] - row.qd_hat[i]).powi(2)).sum::<f64>().sqrt()
+    (0..3)
+        .map(|i| (row.qd[i] - row.qd_hat[i]).powi(2))
+        .sum::<f64>()
+        .sqrt()
 }
