@@ -14,7 +14,7 @@ use crate::residual::{EnergyResidual, MomentumResidual};
 use crate::scenario::Scenario;
 use crate::simulation::{ContactPoint, Plant, Row, SimulationError, State, simulate};
 use crate::trajectory::{JointReference, TrajectoryError};
-use dynamics::{DynamicsModel, MassScaled};
+use dynamics::{DynamicsModel, Elbow3R, MassScaled};
 
 /// Why a run could not be set up or did not finish.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -191,19 +191,22 @@ pub fn run<M: DynamicsModel<3> + Clone>(
 /// Which dynamics model runs the controller, observer, residuals and plant.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ModelChoice {
+    /// The closed form generated at build time from `dynamics/robots/elbow3r.toml`.
+    Generated,
     /// The generic recursive Newton–Euler path.
     NewtonEuler,
 }
 
 impl ModelChoice {
     /// The model used unless another is asked for.
-    pub const DEFAULT: ModelChoice = ModelChoice::NewtonEuler;
+    pub const DEFAULT: ModelChoice = ModelChoice::Generated;
     /// Every model's name, as the command line spells it.
-    pub const NAMES: [&'static str; 1] = ["newton-euler"];
+    pub const NAMES: [&'static str; 2] = ["generated", "newton-euler"];
 
     /// The name the command line and the reports use.
     pub const fn name(self) -> &'static str {
         match self {
+            ModelChoice::Generated => "generated",
             ModelChoice::NewtonEuler => "newton-euler",
         }
     }
@@ -211,7 +214,7 @@ impl ModelChoice {
 
 /// A model name that is not one of [`ModelChoice::NAMES`].
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("unknown model `{0}` (expected one of: newton-euler)")]
+#[error("unknown model `{0}` (expected `generated` or `newton-euler`)")]
 pub struct UnknownModel(pub String);
 
 impl std::str::FromStr for ModelChoice {
@@ -219,6 +222,7 @@ impl std::str::FromStr for ModelChoice {
 
     fn from_str(name: &str) -> Result<Self, Self::Err> {
         match name {
+            "generated" => Ok(ModelChoice::Generated),
             "newton-euler" => Ok(ModelChoice::NewtonEuler),
             other => Err(UnknownModel(other.to_owned())),
         }
@@ -228,7 +232,8 @@ impl std::str::FromStr for ModelChoice {
 /// The nominal model, whichever was chosen.
 #[derive(Debug, Clone)]
 enum Nominal {
-    NewtonEuler(dynamics::NewtonEuler<3>),
+    Generated(Elbow3R),
+    NewtonEuler(Box<dynamics::NewtonEuler<3>>),
 }
 
 /// What every run of the Table 1 arm shares: the nominal model, the arm's kinematics and the
@@ -254,15 +259,17 @@ impl Setup {
         let arm =
             ElbowArm::from_description(&description).map_err(|e| SetupError(e.to_string()))?;
         let nominal = match choice {
-            ModelChoice::NewtonEuler => Nominal::NewtonEuler(
+            ModelChoice::Generated => Nominal::Generated(Elbow3R),
+            ModelChoice::NewtonEuler => Nominal::NewtonEuler(Box::new(
                 dynamics::NewtonEuler::<3>::new(&description)
                     .map_err(|e| SetupError(e.to_string()))?,
-            ),
+            )),
         };
         let space =
             JointSpace::revolute(DEFAULT_GRID_POINTS).map_err(|e| SetupError(e.to_string()))?;
         let bounds = match &nominal {
-            Nominal::NewtonEuler(model) => observer_bounds(model, &space),
+            Nominal::Generated(model) => observer_bounds(model, &space),
+            Nominal::NewtonEuler(model) => observer_bounds(model.as_ref(), &space),
         }
         .map_err(|e| SetupError(format!("observer bounds: {e}")))?;
         Ok(Setup {
@@ -310,9 +317,17 @@ impl Setup {
             message: format!("observer gain: {error}"),
         })?;
         match &self.nominal {
-            Nominal::NewtonEuler(model) => {
+            Nominal::Generated(model) => {
                 run(scenario, estimator, model, self.model_name(), &self.arm, k0)
             }
+            Nominal::NewtonEuler(model) => run(
+                scenario,
+                estimator,
+                model.as_ref(),
+                self.model_name(),
+                &self.arm,
+                k0,
+            ),
         }
     }
 }

@@ -16,14 +16,13 @@ fn error_converges_exponentially_from_zero_estimate() {
     let setup = common::setup();
     let scenario = common::scenario("ideal");
     let k0 = setup.k0(&scenario).unwrap();
-    let description = dynamics::robots::builtin("elbow3r").unwrap();
-    let model = dynamics::NewtonEuler::<3>::new(&description).unwrap();
+    let model = dynamics::Elbow3R;
     let q0 = setup
         .arm()
         .inverse(&scenario.initial.position, scenario.initial.branch)
         .unwrap();
     let mut plant = Plant::new(
-        model.clone(),
+        model,
         *setup.arm(),
         State {
             q: q0,

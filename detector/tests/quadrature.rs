@@ -19,8 +19,7 @@ fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {
 /// σ by the forward-Euler sum σ_k = k_σ(T̂_k − T̂_0 − Σ_j Δt (q̇̂_jᵀ(τ_m,j − ĝ_j) + σ_{j−1})),
 /// the torque τ_m,j being the one commanded at sample j.
 fn forward_euler_sigma(outcome: &RunOutcome<3>) -> Vec<f64> {
-    let description = dynamics::robots::builtin("elbow3r").unwrap();
-    let model = dynamics::NewtonEuler::<3>::new(&description).unwrap();
+    let model = dynamics::Elbow3R;
     let dt = 1.0 / outcome.sample_rate_hz;
     let first = &outcome.rows[0];
     let t0 = model.kinetic_energy(&first.q, &first.qd_hat);
