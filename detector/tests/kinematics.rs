@@ -391,3 +391,50 @@ fn generic_forward_kinematics_checks_the_number_of_values() {
         })
     );
 }
+
+#[test]
+fn inverse_motion_is_inverse_kinematics_and_the_jacobian_solves() {
+    let mut rng = ChaCha8Rng::seed_from_u64(9);
+    for (_, arm) in arms() {
+        for _ in 0..1000 {
+            let q_true = random_q(&mut rng);
+            if arm.inverse_condition(&q_true) < 1e-2 {
+                continue;
+            }
+            let p = arm.forward(&q_true);
+            let v: [f64; 3] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
+            let a: [f64; 3] = std::array::from_fn(|_| rng.random_range(-5.0..5.0));
+            for branch in Branch::ALL {
+                let Ok(motion) = arm.inverse_motion(&p, &v, &a, branch, 1e-2) else {
+                    // Another branch of the same point may be closer to a singularity.
+                    let q = arm.inverse(&p, branch).unwrap();
+                    assert!(arm.inverse_condition(&q) < 1e-2);
+                    continue;
+                };
+                let q = arm.inverse(&p, branch).unwrap();
+                let qd = arm.solve_jacobian(&q, &v, 1e-2).unwrap();
+                let jd = arm.jacobian_derivative(&q, &qd);
+                let rhs: [f64; 3] =
+                    std::array::from_fn(|i| a[i] - (0..3).map(|k| jd[i][k] * qd[k]).sum::<f64>());
+                let qdd = arm.solve_jacobian(&q, &rhs, 1e-2).unwrap();
+                for k in 0..3 {
+                    assert_relative_eq!(motion.q[k], q[k], epsilon = 1e-12);
+                    assert_relative_eq!(motion.qd[k], qd[k], epsilon = 1e-9, max_relative = 1e-9);
+                    assert_relative_eq!(motion.qdd[k], qdd[k], epsilon = 1e-8, max_relative = 1e-9);
+                }
+            }
+        }
+    }
+    let arm = ElbowArm::from_description(&table1()).unwrap();
+    let front_up = Branch::new(Shoulder::Front, Elbow::Up);
+    let p = [0.4, 0.2, 0.7];
+    for (v, a) in [
+        ([f64::NAN, 0.0, 0.0], [0.0; 3]),
+        ([0.0; 3], [0.0, 0.0, f64::INFINITY]),
+    ] {
+        assert!(matches!(
+            arm.inverse_motion(&p, &v, &a, front_up, 1e-2),
+            Err(KinematicsError::NonFinite { .. })
+        ));
+    }
+}

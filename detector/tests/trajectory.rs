@@ -359,3 +359,14 @@ fn a_path_through_a_singularity_fails_naming_time_configuration_and_condition() 
         Err(TrajectoryError::SampleStep { .. })
     ));
 }
+
+#[test]
+fn the_built_in_scenarios_hold_the_paper_path() {
+    for name in ["ideal", "uncertain", "compliant"] {
+        let file = format!("{}/scenarios/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+        let scenario: toml::Table =
+            toml::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+        let path: Path = scenario["trajectory"].clone().try_into().unwrap();
+        assert_eq!(path, paper_path(), "{file}");
+    }
+}

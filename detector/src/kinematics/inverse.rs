@@ -6,7 +6,8 @@ use std::fmt;
 
 use serde::Deserialize;
 
-use super::{ElbowArm, KinematicsError};
+use super::elbow::Trig;
+use super::{ElbowArm, JointMotion, KinematicsError};
 
 /// Slack on cos θ₃ accepted at the boundary of the workspace before a target counts as
 /// unreachable (a target that far out is clamped onto the boundary).
@@ -90,6 +91,49 @@ impl ElbowArm {
     /// coincide. Errors: a non-finite target, a target out of reach, a target on the axis
     /// of joint 1 (q₁ undetermined).
     pub fn inverse(&self, p: &[f64; 3], branch: Branch) -> Result<[f64; 3], KinematicsError> {
+        Ok(self.inverse_with_trig(p, branch)?.0)
+    }
+
+    /// The joint motion q [rad], q̇ [rad/s], q̈ [rad/s²] that moves the end effector through
+    /// `p` [m] with velocity `v` [m/s] and acceleration `a` [m/s²] (base frame) on `branch`:
+    /// q by [`ElbowArm::inverse`], q̇ = J⁻¹v, q̈ = J⁻¹(a − J̇q̇). Fails like
+    /// [`ElbowArm::inverse`], and with [`KinematicsError::Singular`] when the inverse
+    /// condition number of J(q) is below `min_inverse_condition`. Allocation-free; the
+    /// trigonometry of q comes out of the inverse kinematics algebraically.
+    pub fn inverse_motion(
+        &self,
+        p: &[f64; 3],
+        v: &[f64; 3],
+        a: &[f64; 3],
+        branch: Branch,
+        min_inverse_condition: f64,
+    ) -> Result<JointMotion, KinematicsError> {
+        for (name, value) in [
+            ("end-effector velocity [m/s]", v),
+            ("end-effector acceleration [m/s²]", a),
+        ] {
+            if !value.iter().all(|x| x.is_finite()) {
+                return Err(KinematicsError::NonFinite {
+                    name,
+                    value: *value,
+                });
+            }
+        }
+        let (q, t) = self.inverse_with_trig(p, branch)?;
+        self.check_conditioning(&t, &q, min_inverse_condition)?;
+        let qd = self.solve_at(&t, v);
+        let jd = self.jacobian_derivative_at(&t, &qd);
+        let rhs = std::array::from_fn(|i| a[i] - (0..3).map(|k| jd[i][k] * qd[k]).sum::<f64>());
+        let qdd = self.solve_at(&t, &rhs);
+        Ok(JointMotion { q, qd, qdd })
+    }
+
+    /// [`ElbowArm::inverse`] with the trigonometry of the solution, found without sin/cos.
+    fn inverse_with_trig(
+        &self,
+        p: &[f64; 3],
+        branch: Branch,
+    ) -> Result<([f64; 3], Trig), KinematicsError> {
         if !p.iter().all(|x| x.is_finite()) {
             return Err(KinematicsError::NonFinite {
                 name: "target position p [m]",
@@ -97,18 +141,20 @@ impl ElbowArm {
             });
         }
         let (min, max) = self.reach();
-        let radial = p[0].hypot(p[1]);
+        let radial = (p[0] * p[0] + p[1] * p[1]).sqrt();
         if radial <= f64::EPSILON * max {
             return Err(KinematicsError::OnShoulderAxis { p: *p });
         }
-        let (u, theta1) = match branch.shoulder {
-            Shoulder::Front => (radial, p[1].atan2(p[0])),
-            Shoulder::Back => (-radial, (-p[1]).atan2(-p[0])),
+        let shoulder_sign = match branch.shoulder {
+            Shoulder::Front => 1.0,
+            Shoulder::Back => -1.0,
         };
+        let (s1, c1) = (shoulder_sign * p[1] / radial, shoulder_sign * p[0] / radial);
+        let u = shoulder_sign * radial;
         let v = self.twist_sign * (p[2] - self.d1);
         let distance2 = u * u + v * v;
-        let cos3 = (distance2 - self.a2 * self.a2 - self.a3 * self.a3) / (2.0 * self.a2 * self.a3);
-        if cos3.abs() > 1.0 + REACH_TOLERANCE {
+        let c3 = (distance2 - self.a2 * self.a2 - self.a3 * self.a3) / (2.0 * self.a2 * self.a3);
+        if c3.abs() > 1.0 + REACH_TOLERANCE {
             return Err(KinematicsError::Unreachable {
                 p: *p,
                 distance: distance2.sqrt(),
@@ -116,19 +162,29 @@ impl ElbowArm {
                 max,
             });
         }
-        let cos3 = cos3.clamp(-1.0, 1.0);
+        let c3 = c3.clamp(-1.0, 1.0);
         // Elbow up ⇔ σ · sign(u) · sin θ₃ < 0 (the elbow on the side of larger base z).
-        let up_sign = -self.twist_sign * u.signum();
-        let sin3 = match branch.elbow {
+        let up_sign = -self.twist_sign * shoulder_sign;
+        let s3 = match branch.elbow {
             Elbow::Up => up_sign,
             Elbow::Down => -up_sign,
-        } * (1.0 - cos3 * cos3).sqrt();
-        let theta3 = sin3.atan2(cos3);
-        let theta2 = v.atan2(u) - (self.a3 * sin3).atan2(self.a2 + self.a3 * cos3);
-        let theta = [theta1, theta2, theta3];
-        Ok(std::array::from_fn(|i| {
-            wrap_angle(theta[i] - self.offsets[i])
-        }))
+        } * (1.0 - c3 * c3).sqrt();
+        // (u, v) = R(θ₂) (k₁, k₂) with k₁ = a₂ + a₃ c₃, k₂ = a₃ s₃, |k|² = u² + v².
+        let (k1, k2) = (self.a2 + self.a3 * c3, self.a3 * s3);
+        let (c2, s2) = ((k1 * u + k2 * v) / distance2, (k1 * v - k2 * u) / distance2);
+        let theta = [s1.atan2(c1), s2.atan2(c2), s3.atan2(c3)];
+        let q = std::array::from_fn(|i| wrap_angle(theta[i] - self.offsets[i]));
+        let (s23, c23) = (s2 * c3 + c2 * s3, c2 * c3 - s2 * s3);
+        let trig = Trig {
+            s1,
+            c1,
+            s3,
+            s23,
+            c23,
+            u: self.a2 * c2 + self.a3 * c23,
+            v: self.a2 * s2 + self.a3 * s23,
+        };
+        Ok((q, trig))
     }
 
     /// All four inverse-kinematics solutions of `p` [m], in the order of [`Branch::ALL`].

@@ -7,12 +7,52 @@
 //! values are |u| and those of P: the arm is singular with the tip on the axis of joint 1
 //! (u = 0) or with the elbow stretched or folded (sin θ₃ = 0).
 
+use super::elbow::Trig;
 use super::{ElbowArm, KinematicsError};
 
 impl ElbowArm {
     /// Position Jacobian J(q) = ∂p/∂q [m/rad] in the base frame, at joint angles `q` [rad].
     pub fn jacobian(&self, q: &[f64; 3]) -> [[f64; 3]; 3] {
+        self.jacobian_at(&self.trig(q))
+    }
+
+    /// Time derivative J̇(q, q̇) of the position Jacobian [m/(rad·s)], at joint angles `q` [rad]
+    /// and joint velocities `qd` [rad/s]; J̇ q̇ is the velocity-dependent part of the
+    /// end-effector acceleration p̈ = J q̈ + J̇ q̇.
+    pub fn jacobian_derivative(&self, q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
+        self.jacobian_derivative_at(&self.trig(q), qd)
+    }
+
+    /// Inverse condition number σ_min(J)/σ_max(J) of the Jacobian at `q` [rad]: 1 for an
+    /// isotropic configuration, 0 at a singularity. Dimensionless (every column is in m/rad).
+    pub fn inverse_condition(&self, q: &[f64; 3]) -> f64 {
+        self.inverse_condition_at(&self.trig(q))
+    }
+
+    /// Solves J(q) x = b for x, e.g. joint velocities [rad/s] from an end-effector velocity
+    /// `b` [m/s]. Fails with [`KinematicsError::Singular`] when the inverse condition number
+    /// at `q` is below `min_inverse_condition`, with [`KinematicsError::NonFinite`] when `q`
+    /// or `b` is not finite.
+    pub fn solve_jacobian(
+        &self,
+        q: &[f64; 3],
+        b: &[f64; 3],
+        min_inverse_condition: f64,
+    ) -> Result<[f64; 3], KinematicsError> {
+        for (name, value) in [("configuration q [rad]", q), ("right-hand side b", b)] {
+            if !value.iter().all(|x| x.is_finite()) {
+                return Err(KinematicsError::NonFinite {
+                    name,
+                    value: *value,
+                });
+            }
+        }
         let t = self.trig(q);
+        self.check_conditioning(&t, q, min_inverse_condition)?;
+        Ok(self.solve_at(&t, b))
+    }
+
+    pub(super) fn jacobian_at(&self, t: &Trig) -> [[f64; 3]; 3] {
         let sigma = self.twist_sign;
         let a3s23 = self.a3 * t.s23;
         let a3c23 = self.a3 * t.c23;
@@ -23,11 +63,7 @@ impl ElbowArm {
         ]
     }
 
-    /// Time derivative J̇(q, q̇) of the position Jacobian [m/(rad·s)], at joint angles `q` [rad]
-    /// and joint velocities `qd` [rad/s]; J̇ q̇ is the velocity-dependent part of the
-    /// end-effector acceleration p̈ = J q̈ + J̇ q̇.
-    pub fn jacobian_derivative(&self, q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
-        let t = self.trig(q);
+    pub(super) fn jacobian_derivative_at(&self, t: &Trig, qd: &[f64; 3]) -> [[f64; 3]; 3] {
         let sigma = self.twist_sign;
         let w1 = qd[0];
         let w23 = qd[1] + qd[2];
@@ -51,11 +87,8 @@ impl ElbowArm {
         ]
     }
 
-    /// Inverse condition number σ_min(J)/σ_max(J) of the Jacobian at `q` [rad]: 1 for an
-    /// isotropic configuration, 0 at a singularity. Dimensionless (every column is in m/rad).
-    pub fn inverse_condition(&self, q: &[f64; 3]) -> f64 {
-        let t = self.trig(q);
-        let (p_max, p_min) = self.planar_singular_values(&t);
+    pub(super) fn inverse_condition_at(&self, t: &Trig) -> f64 {
+        let (p_max, p_min) = self.planar_singular_values(t);
         let u = t.u.abs();
         let largest = u.max(p_max);
         if largest == 0.0 {
@@ -65,7 +98,7 @@ impl ElbowArm {
     }
 
     /// Largest and smallest singular values of the planar block P [m/rad].
-    fn planar_singular_values(&self, t: &super::elbow::Trig) -> (f64, f64) {
+    fn planar_singular_values(&self, t: &Trig) -> (f64, f64) {
         let frobenius2 = t.u * t.u + t.v * t.v + self.a3 * self.a3;
         let det = (self.a2 * self.a3 * t.s3).abs();
         let discriminant = (frobenius2 * frobenius2 - 4.0 * det * det).max(0.0);
@@ -76,42 +109,36 @@ impl ElbowArm {
         (max2.sqrt(), det / max2.sqrt())
     }
 
-    /// Solves J(q) x = b for x, e.g. joint velocities [rad/s] from an end-effector velocity
-    /// `b` [m/s]. Fails with [`KinematicsError::Singular`] when the inverse condition number
-    /// at `q` is below `min_inverse_condition`, with [`KinematicsError::NonFinite`] when `q`
-    /// or `b` is not finite.
-    pub fn solve_jacobian(
+    /// [`KinematicsError::Singular`] when the inverse condition number at `t` (of `q`) is below
+    /// `limit`.
+    pub(super) fn check_conditioning(
         &self,
+        t: &Trig,
         q: &[f64; 3],
-        b: &[f64; 3],
-        min_inverse_condition: f64,
-    ) -> Result<[f64; 3], KinematicsError> {
-        for (name, value) in [("configuration q [rad]", q), ("right-hand side b", b)] {
-            if !value.iter().all(|x| x.is_finite()) {
-                return Err(KinematicsError::NonFinite {
-                    name,
-                    value: *value,
-                });
-            }
-        }
-        let inverse_condition = self.inverse_condition(q);
-        if inverse_condition < min_inverse_condition {
+        limit: f64,
+    ) -> Result<(), KinematicsError> {
+        let inverse_condition = self.inverse_condition_at(t);
+        if inverse_condition < limit {
             return Err(KinematicsError::Singular {
                 q: *q,
                 inverse_condition,
-                limit: min_inverse_condition,
+                limit,
             });
         }
-        let t = self.trig(q);
+        Ok(())
+    }
+
+    /// J⁻¹ b through the block structure; `t` must be non-singular.
+    pub(super) fn solve_at(&self, t: &Trig, b: &[f64; 3]) -> [f64; 3] {
         let sigma = self.twist_sign;
         let b_phi = -t.s1 * b[0] + t.c1 * b[1];
         let b_r = t.c1 * b[0] + t.s1 * b[1];
         let b_z = b[2];
         let det = sigma * self.a2 * self.a3 * t.s3;
-        Ok([
+        [
             b_phi / t.u,
             (sigma * self.a3 * t.c23 * b_r + self.a3 * t.s23 * b_z) / det,
             (-sigma * t.u * b_r - t.v * b_z) / det,
-        ])
+        ]
     }
 }

@@ -13,6 +13,17 @@ mod jacobian;
 pub use elbow::ElbowArm;
 pub use inverse::{Branch, Elbow, Shoulder};
 
+/// A joint position, velocity and acceleration at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointMotion {
+    /// q [rad], each in (−π, π] when it comes from the inverse kinematics.
+    pub q: [f64; 3],
+    /// q̇ [rad/s].
+    pub qd: [f64; 3],
+    /// q̈ [rad/s²].
+    pub qdd: [f64; 3],
+}
+
 /// Why the elbow arm's kinematics could not be built or evaluated.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum KinematicsError {

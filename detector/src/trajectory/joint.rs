@@ -1,25 +1,16 @@
 //! The desired motion in the joint space (paper §5.1): q_d by inverse kinematics on a fixed
 //! branch, q̇_d = J⁻¹ ṗ_d, q̈_d = J⁻¹ (p̈_d − J̇ q̇_d).
 
-use dynamics::model::mat_vec;
-
 use super::{Path, TrajectoryError};
-use crate::kinematics::{Branch, ElbowArm};
+use crate::kinematics::{Branch, ElbowArm, JointMotion};
 
 /// Default smallest inverse condition number σ_min(J)/σ_max(J) accepted along a reference;
 /// the paper's path stays above 0.26 on its branch.
 pub const DEFAULT_MIN_INVERSE_CONDITION: f64 = 1e-2;
 
-/// Desired joint position, velocity and acceleration at one instant.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct JointSample {
-    /// q_d [rad], each in (−π, π].
-    pub q: [f64; 3],
-    /// q̇_d [rad/s].
-    pub qd: [f64; 3],
-    /// q̈_d [rad/s²].
-    pub qdd: [f64; 3],
-}
+/// Desired joint position q_d [rad] (each in (−π, π]), velocity q̇_d [rad/s] and
+/// acceleration q̈_d [rad/s²] at one instant.
+pub type JointSample = JointMotion;
 
 /// A Cartesian path mapped to the joint space of an elbow arm on one inverse-kinematics
 /// branch.
@@ -71,23 +62,19 @@ impl JointReference {
     /// configuration when p_d is out of reach or too close to a singularity. Allocation-free.
     pub fn sample(&self, t: f64) -> Result<JointSample, TrajectoryError> {
         let cartesian = self.path.sample(t);
-        let at = |source| TrajectoryError::JointSpace {
-            time: t,
-            p: cartesian.p,
-            source,
-        };
-        let q = self.arm.inverse(&cartesian.p, self.branch).map_err(at)?;
-        let qd = self
-            .arm
-            .solve_jacobian(&q, &cartesian.v, self.min_inverse_condition)
-            .map_err(at)?;
-        let bias = mat_vec(&self.arm.jacobian_derivative(&q, &qd), &qd);
-        let rhs = std::array::from_fn(|k| cartesian.a[k] - bias[k]);
-        let qdd = self
-            .arm
-            .solve_jacobian(&q, &rhs, self.min_inverse_condition)
-            .map_err(at)?;
-        Ok(JointSample { q, qd, qdd })
+        self.arm
+            .inverse_motion(
+                &cartesian.p,
+                &cartesian.v,
+                &cartesian.a,
+                self.branch,
+                self.min_inverse_condition,
+            )
+            .map_err(|source| TrajectoryError::JointSpace {
+                time: t,
+                p: cartesian.p,
+                source,
+            })
     }
 
     /// Samples the whole path every `step` [s] from 0 to its end (inclusive) and returns the
