@@ -4,7 +4,7 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use detector::bounds::{DEFAULT_GRID_POINTS, JointSpace, observer_bounds};
-use dynamics::{NewtonEuler, robots};
+use dynamics::{Elbow3R, NewtonEuler, robots};
 
 fn bounds(c: &mut Criterion) {
     let description = robots::builtin("elbow3r").expect("built-in elbow3r");
@@ -14,6 +14,9 @@ fn bounds(c: &mut Criterion) {
     group.sample_size(10);
     group.bench_function("observer_bounds/newton-euler", |b| {
         b.iter(|| observer_bounds(black_box(&model), black_box(&space)))
+    });
+    group.bench_function("observer_bounds/generated", |b| {
+        b.iter(|| observer_bounds(black_box(&Elbow3R), black_box(&space)))
     });
     group.finish();
 }

@@ -9,7 +9,7 @@ use detector::bounds::{
     BoundsError, DEFAULT_GRID_POINTS, JointSpace, ObserverBounds, coriolis_bound,
     inertia_eigenvalue_range, observer_bounds,
 };
-use dynamics::{DynamicsModel, NewtonEuler, robots};
+use dynamics::{DynamicsModel, Elbow3R, NewtonEuler, robots};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -165,6 +165,36 @@ fn table1_bounds_reproduce_the_paper() {
     assert!(
         pointwise <= k0 && pointwise > 0.9 * k0,
         "eq. 22 gives {pointwise}"
+    );
+}
+
+#[test]
+fn generated_and_generic_models_give_the_same_bounds() {
+    let generated = observer_bounds(
+        &Elbow3R,
+        &JointSpace::revolute(DEFAULT_GRID_POINTS).unwrap(),
+    )
+    .unwrap();
+    let generic = table1_bounds();
+    assert_relative_eq!(
+        generated.lambda1.value,
+        generic.lambda1.value,
+        max_relative = 1e-10
+    );
+    assert_relative_eq!(
+        generated.lambda2.value,
+        generic.lambda2.value,
+        max_relative = 1e-10
+    );
+    assert_relative_eq!(
+        generated.c0_bar.value,
+        generic.c0_bar.value,
+        max_relative = 1e-10
+    );
+    assert_relative_eq!(
+        generated.c0_over_lambda_min.value,
+        generic.c0_over_lambda_min.value,
+        max_relative = 1e-10
     );
 }
 
