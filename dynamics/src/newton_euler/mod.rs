@@ -1,18 +1,18 @@
 //! The generic path: the dynamics of any DH chain (revolute and prismatic joints) computed
-//! numerically by recursions over the links, for a description known only at run time.
+//! numerically by recursions over the links, for any description.
 //!
 //! | quantity | algorithm | cost |
 //! |---|---|---|
-//! | τ = M q̈ + C q̇ + g | recursive Newton–Euler ([`rnea`]) | O(n) |
-//! | M q̈ + C v + g, Ṁ = C + Cᵀ | modified Newton–Euler, De Luca & Ferrajoli 2009 ([`modified`]) | O(n) |
-//! | M | composite rigid bodies ([`crba`]) | O(n²) |
+//! | τ = M q̈ + C q̇ + g | recursive Newton–Euler (`rnea`) | O(n) |
+//! | M q̈ + C v + g, Ṁ = C + Cᵀ | modified Newton–Euler, De Luca & Ferrajoli 2009 (`modified`) | O(n) |
+//! | M | composite rigid bodies (`crba`) | O(n²) |
 //! | C | n modified Newton–Euler passes, column j with v = e_j | O(n²) |
 //! | g | Newton–Euler with q̇ = q̈ = 0 | O(n) |
-//! | T, U | one pass over the links ([`energy`]) | O(n) |
-//! | p = M q̇, β = g − Cᵀ q̇ | composite momenta ([`momentum`]) | O(n) |
+//! | T, U | one pass over the links (`energy`) | O(n) |
+//! | p = M q̇, β = g − Cᵀ q̇ | composite momenta (`momentum`) | O(n) |
 //!
-//! Every recursion works in spatial vectors ([`spatial`]) of the base frame at the base
-//! origin: [`kinematics`] expresses each joint axis s_i and each link inertia I_i there once
+//! Every recursion works in spatial vectors (`spatial`) of the base frame at the base
+//! origin: `kinematics` expresses each joint axis s_i and each link inertia I_i there once
 //! per configuration; the recursions then only add, cross and project, with no frame changes.
 //! Convention: standard DH, `A_i = Rz(θ_i) Tz(d_i) Tx(a_i) Rx(α_i)`, joint i turning or
 //! sliding along z_{i−1}; U = −Σ m_i g₀·c_i, zero with every centre of mass at the base origin's
