@@ -2,6 +2,9 @@
 //! joint space, the true plant (the nominal model with the scenario's mass scale), the digital
 //! detector cycle with the chosen velocity estimator, and the detections found in the result.
 
+use crate::bounds::{
+    BoundsError, DEFAULT_GRID_POINTS, JointSpace, ObserverBounds, observer_bounds,
+};
 use crate::control::{FeedbackLinearization, Reference};
 use crate::cycle::DetectorCycle;
 use crate::detection::{Detections, Phase, detect};
@@ -11,7 +14,7 @@ use crate::residual::{EnergyResidual, MomentumResidual};
 use crate::scenario::Scenario;
 use crate::simulation::{ContactPoint, Plant, Row, SimulationError, State, simulate};
 use crate::trajectory::{JointReference, TrajectoryError};
-use dynamics::{DynamicsModel, MassScaled};
+use dynamics::{DynamicsModel, Elbow3R, MassScaled};
 
 /// Why a run could not be set up or did not finish.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -88,12 +91,6 @@ pub struct RunOutcome<const N: usize> {
     pub rows: Vec<Row<N>>,
     /// Events and pushes.
     pub detections: Detections,
-}
-
-/// Eq. 23: k₀ = c̄₀ (v_max + η) / (2λ₁), with c̄₀ [kg·m²] the bound ‖C(q, q̇)‖ ≤ c̄₀‖q̇‖ and
-/// λ₁ [kg·m²] = min_q λ_min(M(q))/2; v_max, η [rad/s]. Returns k₀ [1/s].
-pub fn observer_gain(c0_bar: f64, lambda1: f64, v_max: f64, eta: f64) -> f64 {
-    c0_bar * (v_max + eta) / (2.0 * lambda1)
 }
 
 /// Runs `scenario` with the velocity estimator `estimator`, the nominal dynamics `model`
@@ -191,34 +188,25 @@ pub fn run<M: DynamicsModel<3> + Clone>(
     })
 }
 
-/// The observer bounds of DESIGN §3 for the nominal model: ‖C(q, q̇)‖ ≤ c̄₀‖q̇‖ and
-/// λ₁‖x‖² ≤ ½xᵀM(q)x ≤ λ₂‖x‖² (eqs. 2, 3, 5), all in kg·m².
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ObserverBounds {
-    /// c̄₀ [kg·m²].
-    pub c0_bar: f64,
-    /// λ₁ = min_q λ_min(M(q))/2 [kg·m²].
-    pub lambda1: f64,
-    /// λ₂ = max_q λ_max(M(q))/2 [kg·m²].
-    pub lambda2: f64,
-}
-
 /// Which dynamics model runs the controller, observer, residuals and plant.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ModelChoice {
+    /// The closed form generated at build time from `dynamics/robots/elbow3r.toml`.
+    Generated,
     /// The generic recursive Newton–Euler path.
     NewtonEuler,
 }
 
 impl ModelChoice {
     /// The model used unless another is asked for.
-    pub const DEFAULT: ModelChoice = ModelChoice::NewtonEuler;
+    pub const DEFAULT: ModelChoice = ModelChoice::Generated;
     /// Every model's name, as the command line spells it.
-    pub const NAMES: [&'static str; 1] = ["newton-euler"];
+    pub const NAMES: [&'static str; 2] = ["generated", "newton-euler"];
 
     /// The name the command line and the reports use.
     pub const fn name(self) -> &'static str {
         match self {
+            ModelChoice::Generated => "generated",
             ModelChoice::NewtonEuler => "newton-euler",
         }
     }
@@ -226,7 +214,7 @@ impl ModelChoice {
 
 /// A model name that is not one of [`ModelChoice::NAMES`].
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("unknown model `{0}` (expected one of: newton-euler)")]
+#[error("unknown model `{0}` (expected `generated` or `newton-euler`)")]
 pub struct UnknownModel(pub String);
 
 impl std::str::FromStr for ModelChoice {
@@ -234,6 +222,7 @@ impl std::str::FromStr for ModelChoice {
 
     fn from_str(name: &str) -> Result<Self, Self::Err> {
         match name {
+            "generated" => Ok(ModelChoice::Generated),
             "newton-euler" => Ok(ModelChoice::NewtonEuler),
             other => Err(UnknownModel(other.to_owned())),
         }
@@ -243,7 +232,8 @@ impl std::str::FromStr for ModelChoice {
 /// The nominal model, whichever was chosen.
 #[derive(Debug, Clone)]
 enum Nominal {
-    NewtonEuler(dynamics::NewtonEuler<3>),
+    Generated(Elbow3R),
+    NewtonEuler(Box<dynamics::NewtonEuler<3>>),
 }
 
 /// What every run of the Table 1 arm shares: the nominal model, the arm's kinematics and the
@@ -253,7 +243,7 @@ pub struct Setup {
     choice: ModelChoice,
     nominal: Nominal,
     arm: ElbowArm,
-    bounds: ObserverBounds,
+    bounds: ObserverBounds<3>,
 }
 
 /// Why the shared setup could not be built (a broken built-in description or model).
@@ -269,14 +259,19 @@ impl Setup {
         let arm =
             ElbowArm::from_description(&description).map_err(|e| SetupError(e.to_string()))?;
         let nominal = match choice {
-            ModelChoice::NewtonEuler => Nominal::NewtonEuler(
+            ModelChoice::Generated => Nominal::Generated(Elbow3R),
+            ModelChoice::NewtonEuler => Nominal::NewtonEuler(Box::new(
                 dynamics::NewtonEuler::<3>::new(&description)
                     .map_err(|e| SetupError(e.to_string()))?,
-            ),
+            )),
         };
+        let space =
+            JointSpace::revolute(DEFAULT_GRID_POINTS).map_err(|e| SetupError(e.to_string()))?;
         let bounds = match &nominal {
-            Nominal::NewtonEuler(model) => compute_bounds(model),
-        };
+            Nominal::Generated(model) => observer_bounds(model, &space),
+            Nominal::NewtonEuler(model) => observer_bounds(model.as_ref(), &space),
+        }
+        .map_err(|e| SetupError(format!("observer bounds: {e}")))?;
         Ok(Setup {
             choice,
             nominal,
@@ -291,7 +286,7 @@ impl Setup {
     }
 
     /// The observer bounds of the nominal model.
-    pub fn bounds(&self) -> &ObserverBounds {
+    pub fn bounds(&self) -> &ObserverBounds<3> {
         &self.bounds
     }
 
@@ -300,16 +295,15 @@ impl Setup {
         &self.arm
     }
 
-    /// The observer gain of `scenario`: its `observer.k0` if given, else eq. 23.
-    pub fn k0(&self, scenario: &Scenario) -> f64 {
-        scenario.observer.k0.unwrap_or_else(|| {
-            observer_gain(
-                self.bounds.c0_bar,
-                self.bounds.lambda1,
-                scenario.observer.v_max,
-                scenario.observer.eta,
-            )
-        })
+    /// The observer gain of `scenario` [1/s]: its `observer.k0` if given, else eq. 23,
+    /// k₀ = c̄₀(v_max + η)/(2λ₁) with the scenario's v_max and η.
+    pub fn k0(&self, scenario: &Scenario) -> Result<f64, BoundsError> {
+        match scenario.observer.k0 {
+            Some(k0) => Ok(k0),
+            None => self
+                .bounds
+                .k0(scenario.observer.v_max, scenario.observer.eta),
+        }
     }
 
     /// Runs `scenario` with `estimator` (see [`run`]).
@@ -318,62 +312,22 @@ impl Setup {
         scenario: &Scenario,
         estimator: EstimatorKind,
     ) -> Result<RunOutcome<3>, ExperimentError> {
-        let k0 = self.k0(scenario);
+        let k0 = self.k0(scenario).map_err(|error| ExperimentError::Setup {
+            scenario: scenario.name.clone(),
+            message: format!("observer gain: {error}"),
+        })?;
         match &self.nominal {
-            Nominal::NewtonEuler(model) => {
+            Nominal::Generated(model) => {
                 run(scenario, estimator, model, self.model_name(), &self.arm, k0)
             }
+            Nominal::NewtonEuler(model) => run(
+                scenario,
+                estimator,
+                model.as_ref(),
+                self.model_name(),
+                &self.arm,
+                k0,
+            ),
         }
-    }
-}
-
-/// Interim grid search for the observer bounds over the joint space (to be replaced by the
-/// `bounds` module): λ(M) by faer's symmetric eigen-solver on a grid of every joint, c̄₀ as the
-/// largest ‖C(q, u)‖₂ over unit directions u on a coarser grid.
-fn compute_bounds<M: DynamicsModel<3>>(model: &M) -> ObserverBounds {
-    use faer::{Mat, Side};
-    let angle = |k: usize, n: usize| {
-        -std::f64::consts::PI + 2.0 * std::f64::consts::PI * k as f64 / n as f64
-    };
-    let eigenvalues = |a: &[[f64; 3]; 3]| -> Vec<f64> {
-        Mat::<f64>::from_fn(3, 3, |i, j| a[i][j])
-            .self_adjoint_eigenvalues(Side::Lower)
-            .unwrap_or_default()
-    };
-    let (mut lambda_min, mut lambda_max, mut c0_bar) = (f64::INFINITY, 0.0f64, 0.0f64);
-    let n = 24;
-    for (i, j, k) in (0..n).flat_map(|i| (0..n).flat_map(move |j| (0..n).map(move |k| (i, j, k)))) {
-        let q = [angle(i, n), angle(j, n), angle(k, n)];
-        let values = eigenvalues(&model.mass_matrix(&q));
-        if let (Some(low), Some(high)) = (values.first(), values.last()) {
-            lambda_min = lambda_min.min(*low);
-            lambda_max = lambda_max.max(*high);
-        }
-    }
-    let (n, directions) = (8, 200);
-    let golden = std::f64::consts::PI * (3.0 - 5.0f64.sqrt());
-    for (i, j, k) in (0..n).flat_map(|i| (0..n).flat_map(move |j| (0..n).map(move |k| (i, j, k)))) {
-        let q = [angle(i, n), angle(j, n), angle(k, n)];
-        for d in 0..directions {
-            let z = 1.0 - 2.0 * (d as f64 + 0.5) / directions as f64;
-            let radius = (1.0 - z * z).sqrt();
-            let u = [
-                radius * (golden * d as f64).cos(),
-                radius * (golden * d as f64).sin(),
-                z,
-            ];
-            let c = model.coriolis_matrix(&q, &u);
-            let ctc: [[f64; 3]; 3] = std::array::from_fn(|a| {
-                std::array::from_fn(|b| (0..3).map(|r| c[r][a] * c[r][b]).sum())
-            });
-            if let Some(top) = eigenvalues(&ctc).last() {
-                c0_bar = c0_bar.max(top.max(0.0).sqrt());
-            }
-        }
-    }
-    ObserverBounds {
-        c0_bar,
-        lambda1: 0.5 * lambda_min,
-        lambda2: 0.5 * lambda_max,
     }
 }
