@@ -13,7 +13,8 @@ pub const DEFAULT_MIN_INVERSE_CONDITION: f64 = 1e-2;
 pub type JointSample = JointMotion;
 
 /// A Cartesian path mapped to the joint space of an elbow arm on one inverse-kinematics
-/// branch.
+/// branch. Sampling is stateless, so q_d is always wrapped into (−π, π]: along a path on
+/// which a joint angle crosses ±π, q_d jumps by 2π there (the paper's path stays well inside).
 #[derive(Debug, Clone, PartialEq)]
 pub struct JointReference {
     path: Path,

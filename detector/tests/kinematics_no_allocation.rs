@@ -1,0 +1,73 @@
+//! The kinematics and trajectory sampling never allocate: a counting global allocator watches
+//! the elbow arm's functions and the Cartesian and joint-space reference samples.
+
+#![allow(unsafe_code, reason = "a global allocator is an unsafe trait")]
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::hint::black_box;
+
+use detector::kinematics::{Branch, Elbow, ElbowArm, Shoulder, dh};
+use detector::trajectory::{JointReference, paper_path};
+use dynamics::robots;
+
+/// Counts the allocations made by the current thread (tests run on several threads).
+struct Counting;
+
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+// SAFETY: every call is forwarded unchanged to the system allocator.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.with(|n| n.set(n.get() + 1));
+        // SAFETY: the caller's contract is the system allocator's.
+        unsafe { System.alloc(layout) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: `ptr` came from `System.alloc` with this layout.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+/// The number of allocations `f` makes on this thread.
+fn allocations(f: impl FnOnce()) -> usize {
+    let before = ALLOCATIONS.with(Cell::get);
+    f();
+    ALLOCATIONS.with(Cell::get) - before
+}
+
+#[test]
+fn kinematics_and_reference_samples_do_not_allocate() {
+    let description = robots::builtin("elbow3r").expect("built-in");
+    let arm = ElbowArm::from_description(&description).expect("an elbow arm");
+    let branch = Branch::new(Shoulder::Front, Elbow::Up);
+    let reference = JointReference::new(paper_path(), arm, branch);
+    let (q, qd, p) = ([0.3, 0.9, -1.4], [0.5, -0.5, 1.0], [0.4, 0.2, 0.7]);
+    // The counter sees allocations at all (so a zero below means something).
+    assert!(allocations(|| drop(black_box(vec![1.0_f64; 3]))) > 0);
+    let count = allocations(|| {
+        black_box(arm.forward(black_box(&q)));
+        black_box(arm.jacobian(&q));
+        black_box(arm.jacobian_derivative(&q, &qd));
+        black_box(arm.inverse_condition(&q));
+        black_box(arm.solve_jacobian(&q, &qd, 1e-3)).expect("regular");
+        black_box(arm.inverse(&p, branch)).expect("reachable");
+        black_box(arm.inverse_all(&p)).expect("reachable");
+        black_box(arm.branch(&q)).expect("regular");
+        black_box(arm.inverse_motion(&p, &qd, &qd, branch, 1e-3)).expect("regular");
+        black_box(dh::forward(&description.joints, &q)).expect("three values");
+        for i in 0..1400 {
+            let t = black_box(i as f64 * 0.01 - 0.5);
+            black_box(reference.path().sample(t));
+            black_box(reference.path().phase_at(t));
+            black_box(reference.sample(t)).expect("on the paper's path");
+        }
+    });
+    assert_eq!(count, 0);
+}
