@@ -1,14 +1,14 @@
 //! One digital cycle of the detector (the controller side of the paper's Fig. 1), run once per
 //! sample: velocity estimate → nominal model terms at (q, q̇̂) → momentum residual r →
 //! energy residual σ → controller torque τ_m (eq. 24) → observer input τ_m + r → detection
-//! signal Π (eq. 25).
+//! signal Π of the chosen [`Detector`] (eq. 25 by default), silent until it is armed.
 //!
 //! The nominal model is evaluated once per cycle ([`DynamicsModel::mcgt`]); every block uses
 //! those same M, C, g and T. The cycle allocates nothing.
 #![allow(non_snake_case)]
 
+use crate::collision::{Arming, CollisionDetector, Detector, EnergyThreshold};
 use crate::control::{FeedbackLinearization, Reference};
-use crate::detection::collision_signal;
 use crate::estimate::{Measurement, VelocityEstimator};
 use crate::linalg::{NotPositiveDefinite, mat_t_vec, mat_vec};
 use crate::residual::{EnergyResidual, MomentumResidual};
@@ -25,12 +25,13 @@ pub struct CycleOutput<const N: usize> {
     pub sigma: f64,
     /// Momentum residual r [N·m] (eq. 15).
     pub r: [f64; N],
-    /// Collision signal Π(σ) = |σ| ≥ ρ (eq. 25).
+    /// Collision signal Π of the cycle's detector (|σ| ≥ ρ, eq. 25, unless another was
+    /// chosen), false while the detector is not armed.
     pub collision: bool,
 }
 
 /// The detector's digital loop: a nominal model, a velocity estimator, both residuals, the
-/// controller and the threshold ρ.
+/// controller and a collision detector with its arming delay.
 #[derive(Debug, Clone)]
 pub struct DetectorCycle<M, E, const N: usize> {
     model: M,
@@ -38,13 +39,15 @@ pub struct DetectorCycle<M, E, const N: usize> {
     energy: EnergyResidual<N>,
     momentum: MomentumResidual<N>,
     controller: FeedbackLinearization<N>,
-    threshold: f64,
+    detector: Detector<N>,
+    arming: Arming,
     /// The torque commanded at the previous sample, held over the interval that ends now.
     tau_held: [f64; N],
 }
 
 impl<M: DynamicsModel<N>, E: VelocityEstimator<N>, const N: usize> DetectorCycle<M, E, N> {
-    /// A cycle from its blocks; `threshold` is ρ [W].
+    /// A cycle from its blocks with the paper's detector |σ| ≥ ρ, `threshold` being ρ [W],
+    /// armed from the first sample.
     pub fn new(
         model: M,
         estimator: E,
@@ -59,9 +62,24 @@ impl<M: DynamicsModel<N>, E: VelocityEstimator<N>, const N: usize> DetectorCycle
             energy,
             momentum,
             controller,
-            threshold,
+            detector: Detector::Energy(EnergyThreshold { threshold }),
+            arming: Arming::IMMEDIATE,
             tau_held: [0.0; N],
         }
+    }
+
+    /// The same cycle with another collision `detector`, silent until `arming` says it is armed.
+    pub fn with_detector(self, detector: Detector<N>, arming: Arming) -> Self {
+        DetectorCycle {
+            detector,
+            arming,
+            ..self
+        }
+    }
+
+    /// The collision detector.
+    pub fn detector(&self) -> &Detector<N> {
+        &self.detector
     }
 
     /// The velocity estimator.
@@ -74,6 +92,7 @@ impl<M: DynamicsModel<N>, E: VelocityEstimator<N>, const N: usize> DetectorCycle
         self.estimator.reset();
         self.energy.reset();
         self.momentum.reset();
+        self.arming.reset();
         self.tau_held = [0.0; N];
     }
 
@@ -99,12 +118,13 @@ impl<M: DynamicsModel<N>, E: VelocityEstimator<N>, const N: usize> DetectorCycle
         let tau_total: [f64; N] = std::array::from_fn(|i| tau_m[i] + r[i]);
         self.estimator.input(&terms, &tau_total)?;
         self.tau_held = tau_m;
+        let armed = self.arming.step(dt);
         Ok(CycleOutput {
             qd_hat,
             tau_m,
             sigma,
             r,
-            collision: collision_signal(sigma, self.threshold),
+            collision: armed && self.detector.fires(sigma, &r),
         })
     }
 }

@@ -1,18 +1,29 @@
 //! One run of a scenario end to end (the paper's Fig. 1): the desired path mapped to the
 //! joint space, the true plant (the nominal model with the scenario's mass scale), the digital
-//! detector cycle with the chosen velocity estimator, and the detections found in the result.
+//! detector cycle with the chosen velocity estimator and collision detector, the detections
+//! found in the result, and the isolation and identification of each event.
+//!
+//! Momentum thresholds the scenario does not give are calibrated first, on a run of the same
+//! scenario without its forces ([`crate::collision::MomentumCalibration`]): what a user does
+//! on a real arm by recording its task once without contact.
 
 use crate::bounds::{
     BoundsError, DEFAULT_GRID_POINTS, JointSpace, ObserverBounds, observer_bounds,
+};
+use crate::collision::{
+    Arming, Detector, DetectorKind, EnergyThreshold, MomentumCalibration, MomentumThresholds,
 };
 use crate::control::{FeedbackLinearization, Reference};
 use crate::cycle::DetectorCycle;
 use crate::detection::{Detections, Phase, detect};
 use crate::estimate::{Estimator, EstimatorKind};
+use crate::identification::{Identification, identify};
 use crate::kinematics::{ElbowArm, KinematicsError};
 use crate::residual::{EnergyResidual, MomentumResidual};
 use crate::scenario::Scenario;
-use crate::simulation::{ContactPoint, Plant, Row, SimulationError, State, simulate};
+use crate::simulation::{
+    ContactPoint, ForceSchedule, Plant, Row, SimulationError, State, simulate,
+};
 use crate::trajectory::{JointReference, TrajectoryError};
 use dynamics::{DynamicsModel, Elbow3R, MassScaled};
 
@@ -77,6 +88,15 @@ pub struct RunOutcome<const N: usize> {
     pub model: String,
     /// Threshold ρ [W].
     pub threshold: f64,
+    /// Collision detector.
+    pub detector: DetectorKind,
+    /// Momentum thresholds ρᵢ [N·m] (of the momentum and combined detectors, and of
+    /// isolation for every detector).
+    pub momentum_thresholds: [f64; N],
+    /// How they were calibrated, `None` when the scenario gives them.
+    pub momentum_calibration: Option<MomentumCalibration>,
+    /// Time after t = 0 during which the detector is silent [s].
+    pub arming_delay: f64,
     /// Sample rate [Hz].
     pub sample_rate_hz: f64,
     /// Plant mass scale.
@@ -91,12 +111,15 @@ pub struct RunOutcome<const N: usize> {
     pub rows: Vec<Row<N>>,
     /// Events and pushes.
     pub detections: Detections,
+    /// Isolation and identification of the events, force errors of the pushes.
+    pub identification: Identification,
 }
 
 /// Runs `scenario` with the velocity estimator `estimator`, the nominal dynamics `model`
 /// (named `model_name` in reports) for the controller, observer and residuals, the same model
 /// scaled by the scenario's mass scale as the plant, the elbow kinematics `arm`, and the
-/// observer gain `k0` [1/s].
+/// observer gain `k0` [1/s]; the collision detector, its thresholds and arming delay, and
+/// bias compensation come from the scenario's `[detection]` and `[identification]`.
 pub fn run<M: DynamicsModel<3> + Clone>(
     scenario: &Scenario,
     estimator: EstimatorKind,
@@ -129,27 +152,21 @@ pub fn run<M: DynamicsModel<3> + Clone>(
         .map_err(|error| setup(error.to_string()))?;
     let plant_model = MassScaled::new(model.clone(), scenario.plant.mass_scale)
         .map_err(|error| setup(error.to_string()))?;
-    let mut plant = Plant::new(
-        plant_model,
-        *arm,
-        State {
-            q: q0,
-            qd: scenario.initial.velocity,
-        },
-    );
     let energy =
         EnergyResidual::new(scenario.residual.k_sigma).map_err(|error| setup(error.to_string()))?;
     let momentum =
         MomentumResidual::new(scenario.residual.k_r).map_err(|error| setup(error.to_string()))?;
     let controller = FeedbackLinearization::new(scenario.controller.kp, scenario.controller.kd)
         .map_err(|error| setup(error.to_string()))?;
-    let threshold = scenario.detection.threshold;
+    let detection = &scenario.detection;
+    let threshold = detection.threshold;
+    let arming = Arming::new(detection.arming_delay).map_err(|error| setup(error.to_string()))?;
     let cycle = |estimator| {
         DetectorCycle::new(
             model.clone(),
             estimator,
-            energy,
-            momentum,
+            energy.clone(),
+            momentum.clone(),
             controller,
             threshold,
         )
@@ -162,22 +179,75 @@ pub fn run<M: DynamicsModel<3> + Clone>(
         })
     };
     let timing = scenario.timing();
-    let chosen = Estimator::new(estimator, k0).map_err(|error| setup(error.to_string()))?;
-    let rows =
-        simulate(&mut plant, &mut cycle(chosen), &forces, desired, &timing).map_err(|source| {
+    // One run from the initial state under `forces`, with `detector`.
+    let simulate_with = |forces: &ForceSchedule, detector: Detector<3>| {
+        let mut plant = Plant::new(
+            plant_model.clone(),
+            *arm,
+            State {
+                q: q0,
+                qd: scenario.initial.velocity,
+            },
+        );
+        let chosen = Estimator::new(estimator, k0).map_err(|error| setup(error.to_string()))?;
+        let mut cycle = cycle(chosen).with_detector(detector, arming);
+        simulate(&mut plant, &mut cycle, forces, &desired, &timing).map_err(|source| {
             ExperimentError::Simulation {
                 scenario: name.clone(),
                 estimator,
                 source,
             }
-        })?;
+        })
+    };
+    let paper_detector = Detector::Energy(EnergyThreshold { threshold });
+    let (momentum_thresholds, momentum_calibration) = match detection.momentum_thresholds {
+        Some(thresholds) => (thresholds, None),
+        None => {
+            let calibration = detection.calibration();
+            let no_forces = ForceSchedule::new(Vec::new()).map_err(|e| setup(e.to_string()))?;
+            let force_free = simulate_with(&no_forces, paper_detector)?;
+            let samples = force_free.iter().map(|row| (row.t, &row.r));
+            (calibration.thresholds(samples), Some(calibration))
+        }
+    };
+    let detector = Detector::new(detection.detector, threshold, momentum_thresholds)
+        .map_err(|error| setup(format!("`detection`: {error}")))?;
+    let rows = simulate_with(&forces, detector)?;
     let phases = scenario.phases();
-    let detections = detect(&rows, forces.forces(), &phases, scenario.residual.k_sigma);
+    // An event is explained by a force up to five time constants of the slowest residual
+    // filter the detector reads.
+    let k_r_min = scenario
+        .residual
+        .k_r
+        .iter()
+        .copied()
+        .fold(f64::INFINITY, f64::min);
+    let grace_gain = match detection.detector {
+        DetectorKind::Energy => scenario.residual.k_sigma,
+        DetectorKind::Momentum => k_r_min,
+        DetectorKind::Combined => k_r_min.min(scenario.residual.k_sigma),
+    };
+    let detections = detect(&rows, forces.forces(), &phases, grace_gain);
+    let identification = identify(
+        &rows,
+        &detections,
+        forces.forces(),
+        arm,
+        &MomentumThresholds {
+            thresholds: momentum_thresholds,
+        },
+        scenario.identification.bias_compensation,
+        5.0 / k_r_min,
+    );
     Ok(RunOutcome {
         scenario: name.clone(),
         estimator,
         model: model_name.to_owned(),
         threshold,
+        detector: detection.detector,
+        momentum_thresholds,
+        momentum_calibration,
+        arming_delay: detection.arming_delay,
         sample_rate_hz: scenario.sample_rate_hz,
         mass_scale: scenario.plant.mass_scale,
         k_sigma: scenario.residual.k_sigma,
@@ -185,6 +255,7 @@ pub fn run<M: DynamicsModel<3> + Clone>(
         phases,
         rows,
         detections,
+        identification,
     })
 }
 

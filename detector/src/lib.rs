@@ -3,11 +3,13 @@
 #![warn(missing_docs)]
 
 pub mod bounds;
+pub mod collision;
 pub mod control;
 pub mod cycle;
 pub mod detection;
 pub mod estimate;
 pub mod experiment;
+pub mod identification;
 pub mod kinematics;
 pub mod linalg;
 pub mod report;

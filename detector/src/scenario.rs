@@ -6,6 +6,7 @@
 //! Every key is required unless documented as optional, unknown keys are errors, and values
 //! are checked: an error names the scenario and the key.
 
+use crate::collision::{DetectorKind, MomentumCalibration};
 use crate::detection::Phase;
 use crate::kinematics::Branch;
 use crate::simulation::{AppliedForce, ForceSchedule, Timing};
@@ -30,6 +31,20 @@ fn default_sample_rate_hz() -> f64 {
 
 fn default_plant_substeps() -> u32 {
     DEFAULT_PLANT_SUBSTEPS
+}
+
+/// Calibrated momentum thresholds are this factor over the largest force-free |rᵢ|.
+pub const DEFAULT_MOMENTUM_MARGIN: f64 = 2.0;
+/// The smallest calibrated momentum threshold [N·m]: below it r at 1 kHz is numerical
+/// residue (its discretization error), not a property of the task.
+pub const DEFAULT_MOMENTUM_FLOOR: f64 = 0.1;
+
+fn default_momentum_margin() -> f64 {
+    DEFAULT_MOMENTUM_MARGIN
+}
+
+fn default_momentum_floor() -> f64 {
+    DEFAULT_MOMENTUM_FLOOR
 }
 
 /// A scenario that could not be read or is not valid.
@@ -110,12 +125,54 @@ pub struct ObserverSection {
     pub k0: Option<f64>,
 }
 
-/// `[detection]`: eq. 25.
+/// `[detection]`: eq. 25 and the detectors beyond it ([`crate::collision`]).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DetectionSection {
-    /// Threshold ρ [W].
+    /// Threshold ρ [W] of the energy residual.
     pub threshold: f64,
+    /// Optional: the detector, `energy` (default, eq. 25), `momentum` or `combined`.
+    #[serde(default)]
+    pub detector: DetectorKind,
+    /// Optional: thresholds ρᵢ [N·m] of the momentum residual, joint by joint. When absent
+    /// they are calibrated on a force-free run of the scenario ([`DetectionSection::calibration`]).
+    #[serde(default)]
+    pub momentum_thresholds: Option<[f64; 3]>,
+    /// Optional: calibrated ρᵢ = margin × the largest force-free |rᵢ|, default
+    /// [`DEFAULT_MOMENTUM_MARGIN`].
+    #[serde(default = "default_momentum_margin")]
+    pub momentum_margin: f64,
+    /// Optional: the smallest calibrated ρᵢ [N·m], default [`DEFAULT_MOMENTUM_FLOOR`].
+    #[serde(default = "default_momentum_floor")]
+    pub momentum_floor: f64,
+    /// Optional: the detector stays silent for this long after t = 0 [s], default 0 (the
+    /// paper: armed from the start, so the start-up transient is reported).
+    #[serde(default)]
+    pub arming_delay: f64,
+}
+
+impl DetectionSection {
+    /// How missing momentum thresholds are calibrated: the margin and floor of this section,
+    /// searched from the later of the start-up's end ([`crate::report::STARTUP_END`]) and the
+    /// arming delay.
+    pub fn calibration(&self) -> MomentumCalibration {
+        MomentumCalibration {
+            margin: self.momentum_margin,
+            floor: self.momentum_floor,
+            from: crate::report::STARTUP_END.max(self.arming_delay),
+        }
+    }
+}
+
+/// `[identification]`: isolation and identification of the contact force
+/// ([`crate::identification`]).
+#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IdentificationSection {
+    /// Optional: subtract from r its value just before each event (its bias from a model
+    /// error) before isolating the joints and estimating the force; default false.
+    #[serde(default)]
+    pub bias_compensation: bool,
 }
 
 /// `[initial]`: the state at t = 0.
@@ -156,8 +213,11 @@ pub struct Scenario {
     pub residual: ResidualSection,
     /// Observer bounds.
     pub observer: ObserverSection,
-    /// Detection threshold.
+    /// Detection threshold and detector.
     pub detection: DetectionSection,
+    /// Optional: isolation and identification.
+    #[serde(default)]
+    pub identification: IdentificationSection,
     /// Initial state.
     pub initial: InitialSection,
     /// Desired end-effector path with phase labels.
@@ -251,6 +311,21 @@ impl Scenario {
             positive("observer.k0", k0)?;
         }
         positive("detection.threshold", self.detection.threshold)?;
+        if let Some(thresholds) = &self.detection.momentum_thresholds {
+            for (i, &rho) in thresholds.iter().enumerate() {
+                positive(&format!("detection.momentum_thresholds[{i}]"), rho)?;
+            }
+        }
+        positive("detection.momentum_margin", self.detection.momentum_margin)?;
+        positive("detection.momentum_floor", self.detection.momentum_floor)?;
+        let arming = self.detection.arming_delay;
+        if !(arming.is_finite() && arming >= 0.0) {
+            return Err(invalid(
+                "detection.arming_delay".into(),
+                arming.to_string(),
+                "must be a finite number ≥ 0",
+            ));
+        }
         each("initial.position", &self.initial.position, false)?;
         each("initial.velocity", &self.initial.velocity, false)?;
         for (_, _, segment) in self.trajectory.segments() {

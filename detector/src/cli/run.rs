@@ -1,6 +1,7 @@
 //! `detector run`: one scenario, simulated and written out.
 
 use anyhow::Context as _;
+use detector::collision::DetectorKind;
 use detector::estimate::EstimatorKind;
 use detector::experiment::{ModelChoice, Setup};
 use detector::report::{StagedFiles, stage_run};
@@ -11,8 +12,13 @@ use std::path::PathBuf;
 #[derive(Debug, clap::Args)]
 #[command(
     after_help = "Writes DIR/timeseries.csv (one row per sample), DIR/summary.json (pushes, \
-events, false alarms, velocity error; also printed on stdout), DIR/velocity_error.svg (the paper's \
-Fig. 3) and DIR/detection.svg (Figs. 4/5/8). Nothing is written if the run fails."
+events, false alarms, velocity error, isolated joints and force errors; also printed on stdout), \
+DIR/velocity_error.svg (the paper's Fig. 3), DIR/detection.svg (Figs. 4/5/8) and DIR/force.svg (the \
+estimated end-effector force against the applied one). Nothing is written if the run fails.
+
+The momentum thresholds are the scenario's `detection.momentum_thresholds`, or else calibrated on a \
+run of the same scenario without its forces: margin × the largest |r_i| after the start-up \
+(`detection.momentum_margin`, default 2), never below `detection.momentum_floor` (default 0.1 N·m)."
 )]
 pub struct RunArgs {
     /// A built-in scenario (`ideal`, `uncertain`, `compliant`) or the path of a scenario TOML
@@ -22,35 +28,57 @@ pub struct RunArgs {
     /// the plant's true velocity (a reference).
     #[arg(long, default_value = "observer", value_parser = ["observer", "finite-difference", "true-velocity"])]
     pub estimator: String,
-    /// Collision detector: `energy` thresholds |σ| ≥ ρ (eq. 25). (`momentum` and `combined`
-    /// are planned and rejected for now.)
-    #[arg(long, default_value = "energy")]
-    pub detector: String,
+    /// Collision detector: `energy` thresholds |σ| ≥ ρ (eq. 25, the paper's), `momentum` each
+    /// |r_i| ≥ ρ_i, `combined` fires when either fires [default: the scenario's
+    /// `detection.detector`, else energy].
+    #[arg(long, value_name = "energy|momentum|combined")]
+    pub detector: Option<String>,
+    /// Keep the detector silent for the first SECONDS after t = 0 (removes the start-up alarm)
+    /// [default: the scenario's `detection.arming_delay`, else 0].
+    #[arg(long, value_name = "SECONDS")]
+    pub arming_delay: Option<String>,
+    /// Subtract from r its value just before each event (a model error's bias) when isolating
+    /// joints and estimating the force (sets the scenario's `identification.bias_compensation`).
+    #[arg(long)]
+    pub bias_compensation: bool,
     /// Dynamics model of the controller, observer, residuals and plant: the closed form
     /// generated at build time, or the generic recursive Newton–Euler path.
     #[arg(long, default_value = ModelChoice::DEFAULT.name(), value_parser = ModelChoice::NAMES)]
     pub model: String,
-    /// Output folder [default: out/SCENARIO-ESTIMATOR, SCENARIO being the file stem for a path].
+    /// Output folder [default: out/SCENARIO-ESTIMATOR, with -DETECTOR appended for another
+    /// detector than energy, SCENARIO being the file stem for a path].
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
 }
 
-/// Checks the `--detector` value: only `energy` exists so far.
-pub fn check_detector(detector: &str) -> anyhow::Result<()> {
-    match detector {
-        "energy" => Ok(()),
-        "momentum" | "combined" => anyhow::bail!(
-            "--detector {detector}: not implemented yet (only `energy`, the paper's |σ| ≥ ρ, is available)"
-        ),
-        other => anyhow::bail!("--detector {other}: unknown detector (expected `energy`)"),
+/// `--arming-delay SECONDS`: a finite number ≥ 0.
+fn arming_delay(text: &str) -> anyhow::Result<f64> {
+    match text.trim().parse::<f64>() {
+        Ok(delay) if delay.is_finite() && delay >= 0.0 => Ok(delay),
+        _ => anyhow::bail!("--arming-delay: must be a finite number of seconds ≥ 0, got `{text}`"),
     }
 }
 
 /// Runs `detector run`.
 pub fn run(args: RunArgs) -> anyhow::Result<()> {
-    check_detector(&args.detector)?;
+    let detector = args
+        .detector
+        .as_deref()
+        .map(|name| {
+            name.parse::<DetectorKind>()
+                .map_err(|error| anyhow::anyhow!("--detector: {error}"))
+        })
+        .transpose()?;
+    let arming = args.arming_delay.as_deref().map(arming_delay).transpose()?;
     let estimator: EstimatorKind = args.estimator.parse()?;
-    let scenario = Scenario::load(&args.scenario)?;
+    let mut scenario = Scenario::load(&args.scenario)?;
+    if let Some(detector) = detector {
+        scenario.detection.detector = detector;
+    }
+    if let Some(delay) = arming {
+        scenario.detection.arming_delay = delay;
+    }
+    scenario.identification.bias_compensation |= args.bias_compensation;
     let out = args.out.unwrap_or_else(|| {
         let stem = std::path::Path::new(&args.scenario)
             .file_stem()
@@ -58,7 +86,12 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
                 || scenario.name.clone(),
                 |s| s.to_string_lossy().into_owned(),
             );
-        PathBuf::from("out").join(format!("{stem}-{estimator}"))
+        let detector = scenario.detection.detector;
+        let suffix = match detector {
+            DetectorKind::Energy => String::new(),
+            other => format!("-{other}"),
+        };
+        PathBuf::from("out").join(format!("{stem}-{estimator}{suffix}"))
     });
     let setup = Setup::new(args.model.parse()?)?;
     let outcome = setup.run(&scenario, estimator)?;

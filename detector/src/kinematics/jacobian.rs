@@ -29,6 +29,16 @@ impl ElbowArm {
         self.inverse_condition_at(&self.trig(q))
     }
 
+    /// Singular values of the Jacobian at `q` [rad], largest first [m/rad]: |u| and those of
+    /// the planar block P.
+    pub fn singular_values(&self, q: &[f64; 3]) -> [f64; 3] {
+        let t = self.trig(q);
+        let (p_max, p_min) = self.planar_singular_values(&t);
+        let mut values = [t.u.abs(), p_max, p_min];
+        values.sort_by(|a, b| b.total_cmp(a));
+        values
+    }
+
     /// Solves J(q) x = b for x, e.g. joint velocities [rad/s] from an end-effector velocity
     /// `b` [m/s]. Fails with [`KinematicsError::Singular`] when the inverse condition number
     /// at `q` is below `min_inverse_condition`, with [`KinematicsError::NonFinite`] when `q`

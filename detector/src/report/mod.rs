@@ -50,7 +50,8 @@ pub fn stage(files: &mut StagedFiles, path: &Path, contents: &[u8]) -> Result<()
 }
 
 /// Stages a run's outputs in `dir`: `timeseries.csv`, `summary.json`, `velocity_error.svg`
-/// (Fig. 3 for this run) and `detection.svg` (Figs. 4/5/8). Returns the summary.
+/// (Fig. 3 for this run), `detection.svg` (Figs. 4/5/8) and `force.svg` (the estimated
+/// end-effector force against the applied one). Returns the summary.
 pub fn stage_run<const N: usize>(
     files: &mut StagedFiles,
     dir: &Path,
@@ -86,5 +87,17 @@ pub fn stage_run<const N: usize>(
         STARTUP_END,
     )?;
     stage(files, &dir.join("detection.svg"), detection.as_bytes())?;
+    let identification = &outcome.identification;
+    let force = plot::force_estimate_svg(
+        &title,
+        &outcome.rows,
+        &outcome.phases,
+        &identification.force,
+        identification
+            .bias_compensation
+            .then_some(identification.force_compensated.as_slice()),
+        STARTUP_END,
+    )?;
+    stage(files, &dir.join("force.svg"), force.as_bytes())?;
     Ok(summary)
 }

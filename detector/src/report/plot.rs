@@ -393,6 +393,70 @@ pub fn detection_svg<const N: usize>(
     render("detection", &panels, &t_range, phases)
 }
 
+/// The estimated end-effector force f̂ = (Jᵀ)⁺ r against the applied f_ext [N], one panel per
+/// base axis, with the bias-compensated f̂ too when `compensated` is given. The y ranges are
+/// set by the values after the start-up (t ≥ `settle` [s]); the start-up peak of f̂, larger,
+/// is clipped and noted in the title.
+pub fn force_estimate_svg<const N: usize>(
+    title: &str,
+    rows: &[Row<N>],
+    phases: &[Phase],
+    estimate: &[[f64; 3]],
+    compensated: Option<&[[f64; 3]]>,
+    settle: f64,
+) -> Result<String, PlotError> {
+    let t_range = time_range(rows);
+    let panels = ["x", "y", "z"]
+        .iter()
+        .enumerate()
+        .map(|(i, axis)| {
+            let series = |values: &[[f64; 3]]| -> Vec<(f64, f64)> {
+                rows.iter().zip(values).map(|(r, v)| (r.t, v[i])).collect()
+            };
+            let applied: Vec<[f64; 3]> = rows.iter().map(|r| r.f_ext).collect();
+            let mut curves = vec![
+                (format!("f_ext,{axis} applied"), BLACK, series(&applied)),
+                (format!("f̂_{axis} from r"), AXIS_COLORS[0], series(estimate)),
+            ];
+            if let Some(compensated) = compensated {
+                let label = format!("f̂_{axis} bias-compensated");
+                curves.push((label, AXIS_COLORS[1], series(compensated)));
+            }
+            let settled = curves
+                .iter()
+                .flat_map(|(_, _, points)| points.iter().filter(|p| p.0 >= settle).map(|p| p.1));
+            let y_range = span(settled.chain([0.0]));
+            let all = curves
+                .iter()
+                .flat_map(|(_, _, points)| points.iter().map(|p| p.1));
+            let clipped = clip_note(all, &y_range, "N");
+            Panel {
+                title: if i == 0 {
+                    format!(
+                        "{title}: end-effector force, estimated f̂ = (Jᵀ)⁺r and applied, {axis} axis"
+                    )
+                } else {
+                    format!("{axis} axis")
+                },
+                y_label: format!("f_{axis} [N]"),
+                curves: curves
+                    .into_iter()
+                    .map(|(label, color, points)| Curve {
+                        label,
+                        color,
+                        points: thin(points.into_iter(), &t_range),
+                    })
+                    .collect(),
+                horizontal: vec![],
+                stars: vec![],
+                y_range,
+                clipped,
+            }
+        })
+        .collect::<Vec<_>>();
+    render("force", &panels, &t_range, phases)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

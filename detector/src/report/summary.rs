@@ -1,9 +1,35 @@
 //! `summary.json`: what a run found (DESIGN §5): the pushes and whether each was detected, the
-//! events and whether each was correct, the counts, and the velocity-estimation error.
+//! events and whether each was correct, the counts, and the velocity-estimation error; and
+//! beyond the paper the detector used, its momentum thresholds, and for each push the error of
+//! its force estimate, for each event the joints it loads and the force that explains it.
 
+use crate::collision::MomentumCalibration;
 use crate::detection::{Event, Push};
 use crate::experiment::RunOutcome;
+use crate::identification::{EventIdentification, PushIdentification};
 use serde::Serialize;
+
+/// A push with how well its force was identified.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PushSummary {
+    /// Whether and when it was detected.
+    #[serde(flatten)]
+    pub push: Push,
+    /// Its force errors.
+    #[serde(flatten)]
+    pub identification: PushIdentification,
+}
+
+/// An event with its isolation and identification.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EventSummary {
+    /// When, where and whether correct.
+    #[serde(flatten)]
+    pub event: Event,
+    /// Joints and force.
+    #[serde(flatten)]
+    pub identification: EventIdentification,
+}
 
 /// Statistics of the velocity-estimation error ‖q̇ − q̇̂‖ [rad/s] over a stretch of samples.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -21,12 +47,21 @@ pub struct Summary {
     pub scenario: String,
     /// Velocity estimator.
     pub estimator: String,
-    /// Detector (`energy`: |σ| ≥ ρ, eq. 25).
+    /// Detector (`energy`: |σ| ≥ ρ, eq. 25; `momentum`: |rᵢ| ≥ ρᵢ; `combined`: either).
     pub detector: String,
     /// Dynamics model used by the controller, observer and residuals.
     pub model: String,
     /// Threshold ρ [W].
     pub threshold: f64,
+    /// Momentum thresholds ρᵢ [N·m] (momentum and combined detectors, and isolation).
+    pub momentum_thresholds: Vec<f64>,
+    /// How they were calibrated on a force-free run; absent when the scenario gives them.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub momentum_calibration: Option<MomentumCalibration>,
+    /// Time after t = 0 during which the detector is silent [s].
+    pub arming_delay: f64,
+    /// Whether the events' joints and forces are bias-compensated.
+    pub bias_compensation: bool,
     /// Controller sample rate [Hz].
     pub sample_rate_hz: f64,
     /// Plant mass scale (true masses ÷ nominal).
@@ -38,9 +73,9 @@ pub struct Summary {
     /// Duration [s].
     pub duration: f64,
     /// Every applied force and its outcome.
-    pub pushes: Vec<Push>,
-    /// Every maximal interval with |σ| ≥ ρ.
-    pub events: Vec<Event>,
+    pub pushes: Vec<PushSummary>,
+    /// Every maximal interval where the detector fires.
+    pub events: Vec<EventSummary>,
     /// Number of incorrect events.
     pub false_alarms: usize,
     /// Number of pushes not detected.
@@ -82,16 +117,32 @@ impl Summary {
         Summary {
             scenario: outcome.scenario.clone(),
             estimator: outcome.estimator.to_string(),
-            detector: "energy".into(),
+            detector: outcome.detector.name().into(),
             model: outcome.model.clone(),
             threshold: outcome.threshold,
+            momentum_thresholds: outcome.momentum_thresholds.to_vec(),
+            momentum_calibration: outcome.momentum_calibration,
+            arming_delay: outcome.arming_delay,
+            bias_compensation: outcome.identification.bias_compensation,
             sample_rate_hz: outcome.sample_rate_hz,
             mass_scale: outcome.mass_scale,
             k_sigma: outcome.k_sigma,
             k0: outcome.k0,
             duration: outcome.rows.last().map_or(0.0, |r| r.t),
-            pushes: outcome.detections.pushes.clone(),
-            events: outcome.detections.events.clone(),
+            pushes: (outcome.detections.pushes.iter())
+                .zip(&outcome.identification.pushes)
+                .map(|(push, identification)| PushSummary {
+                    push: push.clone(),
+                    identification: *identification,
+                })
+                .collect(),
+            events: (outcome.detections.events.iter())
+                .zip(&outcome.identification.events)
+                .map(|(event, identification)| EventSummary {
+                    event: event.clone(),
+                    identification: identification.clone(),
+                })
+                .collect(),
             false_alarms: outcome.detections.false_alarms,
             missed: outcome.detections.missed,
             velocity_error_rms: whole.rms,

@@ -1,0 +1,252 @@
+//! Isolation and identification, the steps after detection in the pipeline of Haddadin et al.
+//! (2017, §IV): which joints carry the external torque, and which end-effector force explains
+//! it.
+//!
+//! The momentum residual is a first-order filtered image of the external joint torque
+//! (eq. 16, ṙ = K_r(τ_ext − r)), and a force f [N] at the end effector gives τ_ext = Jᵀ(q) f.
+//! So:
+//!
+//! - *isolation*: joint i carries the contact when |rᵢ| ≥ ρᵢ, its momentum threshold;
+//! - *identification*: f̂ = (Jᵀ)⁺ r, by damped least squares,
+//!   f̂ = (J Jᵀ + λ² I)⁻¹ J r, with λ = 0 while the smallest singular value s_min of J is at
+//!   least [`DAMPING_REGION`] ε and λ² = (1 − (s_min/ε)²) λ_max² inside it (Nakamura–Hanafusa,
+//!   Chiaverini), λ_max = [`MAX_DAMPING`]: exact away from singularities, bounded near them.
+//!
+//! With a model error r also carries a bias (the +5 % masses leave −0.05 ĝ(q) on r at rest,
+//! ≈ 2 N·m on joint 2 here). *Bias compensation* takes the residual's value just before an
+//! event as its baseline r₀ and uses r − r₀ from that event's start until the next event
+//! starts, as an online implementation would latch it.
+//!
+//! Figures of merit, per applied force ("push"): the mean of ‖f̂ − f‖/‖f‖ over the second half
+//! of the push, where r has settled (1/K_r = 20 ms here), with and without compensation.
+
+use crate::collision::MomentumThresholds;
+use crate::detection::Detections;
+use crate::kinematics::ElbowArm;
+use crate::linalg::{cholesky_solve, mat_vec, norm};
+use crate::simulation::{AppliedForce, Row};
+use serde::Serialize;
+
+/// Smallest singular value of J [m/rad] below which the pseudo-inverse is damped (a tenth of
+/// the forearm's 0.4 m).
+pub const DAMPING_REGION: f64 = 0.04;
+/// Damping λ at a singularity [m/rad].
+pub const MAX_DAMPING: f64 = 0.04;
+
+/// The end-effector force f̂ [N] (base frame) whose joint torque Jᵀ(q) f̂ best explains `tau`
+/// [N·m] at joint angles `q` [rad]: (Jᵀ)⁺ τ, damped near singularities (module docs).
+pub fn force_estimate(arm: &ElbowArm, q: &[f64; 3], tau: &[f64; 3]) -> [f64; 3] {
+    let j = arm.jacobian(q);
+    let smallest = arm.singular_values(q)[2];
+    let damping2 = if smallest >= DAMPING_REGION {
+        0.0
+    } else {
+        (1.0 - (smallest / DAMPING_REGION).powi(2)) * MAX_DAMPING * MAX_DAMPING
+    };
+    let mut jjt: [[f64; 3]; 3] =
+        std::array::from_fn(|a| std::array::from_fn(|b| (0..3).map(|k| j[a][k] * j[b][k]).sum()));
+    for (i, row) in jjt.iter_mut().enumerate() {
+        row[i] += damping2;
+    }
+    // J Jᵀ + λ²I is positive definite unless J is exactly singular with λ = 0, which the
+    // damping rules out; a failed factorization (non-finite input) gives no estimate.
+    cholesky_solve(&jjt, &mat_vec(&j, tau)).unwrap_or([f64::NAN; 3])
+}
+
+/// What isolation and identification found for one event.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EventIdentification {
+    /// Joints (numbered from 1) with |rᵢ − r₀ᵢ| ≥ ρᵢ at some sample of the event.
+    pub joints: Vec<usize>,
+    /// f̂ [N], base frame, at the event's sample of largest ‖r − r₀‖.
+    pub force: [f64; 3],
+    /// The baseline r₀ [N·m] subtracted (zero without bias compensation).
+    pub baseline: [f64; 3],
+}
+
+/// How well the force of one push was identified.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PushIdentification {
+    /// Mean ‖f̂ − f‖/‖f‖ over the second half of the push, f̂ from r as it is.
+    pub force_error: Option<f64>,
+    /// The same with bias compensation; only for a push that was detected (the baseline is
+    /// latched at the start of an event).
+    pub force_error_compensated: Option<f64>,
+}
+
+/// Isolation and identification of a whole run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Identification {
+    /// Whether the events' joints and forces are bias-compensated.
+    pub bias_compensation: bool,
+    /// One per event of the run, in the same order.
+    pub events: Vec<EventIdentification>,
+    /// One per push of the run, in the same order.
+    pub pushes: Vec<PushIdentification>,
+    /// f̂ [N] at every sample, from r as it is.
+    pub force: Vec<[f64; 3]>,
+    /// f̂ [N] at every sample with bias compensation.
+    pub force_compensated: Vec<[f64; 3]>,
+}
+
+/// The latched baseline r₀ at every sample: zero before the first event; at the start of an
+/// event that begins more than `lookback` samples after the previous one ended (a new contact
+/// episode), r that many samples before the start (the first sample's r, zero, if there is
+/// none); kept through the episode's later events.
+fn baselines(rows: &[Row<3>], detections: &Detections, lookback: usize) -> Vec<[f64; 3]> {
+    let mut baseline = vec![[0.0; 3]; rows.len()];
+    let mut previous_end: Option<usize> = None;
+    for event in &detections.events {
+        let start = sample_at(rows, event.start);
+        let new_episode = previous_end.is_none_or(|end| start > end + lookback);
+        if new_episode && start < rows.len() {
+            let latched = rows[start.saturating_sub(lookback)].r;
+            baseline[start..].fill(latched);
+        }
+        previous_end = Some(sample_at(rows, event.end));
+    }
+    baseline
+}
+
+/// The index of the first sample at or after `t` [s].
+fn sample_at<const N: usize>(rows: &[Row<N>], t: f64) -> usize {
+    rows.partition_point(|row| row.t < t)
+}
+
+fn minus(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+    std::array::from_fn(|i| a[i] - b[i])
+}
+
+/// Mean of ‖f̂ − f‖/‖f‖ over the samples of the second half of `force`'s interval where it is
+/// not zero; `None` when there are none.
+fn force_error(rows: &[Row<3>], estimates: &[[f64; 3]], force: &AppliedForce) -> Option<f64> {
+    let middle = 0.5 * (force.start + force.end);
+    let (sum, count) = rows
+        .iter()
+        .zip(estimates)
+        .filter(|(row, _)| middle <= row.t && row.t < force.end && norm(&row.f_ext) > 0.0)
+        .fold((0.0, 0usize), |(sum, count), (row, estimate)| {
+            let error = norm(&minus(estimate, &row.f_ext)) / norm(&row.f_ext);
+            (sum + error, count + 1)
+        });
+    (count > 0).then(|| sum / count as f64)
+}
+
+/// Isolates and identifies every event of a run and scores the identification of every push:
+/// `rows` of the run, its `detections` against the applied `forces`, the arm's kinematics,
+/// the momentum `thresholds` that decide isolation, whether events are bias-compensated, and
+/// the `lookback` [s] of the baseline before an event's first sample.
+pub fn identify(
+    rows: &[Row<3>],
+    detections: &Detections,
+    forces: &[AppliedForce],
+    arm: &ElbowArm,
+    thresholds: &MomentumThresholds<3>,
+    bias_compensation: bool,
+    lookback: f64,
+) -> Identification {
+    let dt = match rows {
+        [first, second, ..] => second.t - first.t,
+        _ => 1.0,
+    };
+    let baseline = baselines(rows, detections, (lookback / dt).round() as usize);
+    let estimate =
+        |k: usize, r0: &[f64; 3]| force_estimate(arm, &rows[k].q, &minus(&rows[k].r, r0));
+    let force: Vec<[f64; 3]> = (0..rows.len()).map(|k| estimate(k, &[0.0; 3])).collect();
+    let force_compensated: Vec<[f64; 3]> =
+        (0..rows.len()).map(|k| estimate(k, &baseline[k])).collect();
+    let events = detections
+        .events
+        .iter()
+        .map(|event| {
+            let first = sample_at(rows, event.start);
+            let last = sample_at(rows, event.end).min(rows.len().saturating_sub(1));
+            let r0 = if bias_compensation {
+                baseline[first]
+            } else {
+                [0.0; 3]
+            };
+            let mut carrying = [false; 3];
+            let mut peak = (first, f64::NEG_INFINITY);
+            for (k, row) in rows.iter().enumerate().take(last + 1).skip(first) {
+                let r = minus(&row.r, &r0);
+                for (carries, over) in carrying.iter_mut().zip(thresholds.joints_over(&r)) {
+                    *carries |= over;
+                }
+                if norm(&r) > peak.1 {
+                    peak = (k, norm(&r));
+                }
+            }
+            EventIdentification {
+                joints: (1..=3).filter(|&i| carrying[i - 1]).collect(),
+                force: estimate(peak.0, &r0),
+                baseline: r0,
+            }
+        })
+        .collect();
+    let pushes = forces
+        .iter()
+        .zip(&detections.pushes)
+        .map(|(applied, push)| PushIdentification {
+            force_error: force_error(rows, &force, applied),
+            force_error_compensated: push
+                .detected
+                .then(|| force_error(rows, &force_compensated, applied))
+                .flatten(),
+        })
+        .collect();
+    Identification {
+        bias_compensation,
+        events,
+        pushes,
+        force,
+        force_compensated,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn arm() -> ElbowArm {
+        let description = dynamics::robots::builtin("elbow3r").unwrap();
+        ElbowArm::from_description(&description).unwrap()
+    }
+
+    fn transpose_times(j: &[[f64; 3]; 3], f: &[f64; 3]) -> [f64; 3] {
+        std::array::from_fn(|k| (0..3).map(|a| j[a][k] * f[a]).sum())
+    }
+
+    #[test]
+    fn recovers_the_force_away_from_singularities() {
+        let arm = arm();
+        let q = [0.3, 0.4, -1.1];
+        assert!(arm.singular_values(&q)[2] > DAMPING_REGION);
+        let f = [-30.0, 12.0, 7.5];
+        let tau = transpose_times(&arm.jacobian(&q), &f);
+        let f_hat = force_estimate(&arm, &q, &tau);
+        for (f_hat, f) in f_hat.iter().zip(f) {
+            assert_relative_eq!(*f_hat, f, epsilon = 1e-10);
+        }
+    }
+
+    #[test]
+    fn stays_bounded_at_a_singularity() {
+        let arm = arm();
+        // Elbow stretched: sin θ₃ = 0, J has rank 2.
+        let q = [0.3, 0.4, 0.0];
+        assert!(arm.singular_values(&q)[2] < 1e-12);
+        let f = [5.0, -3.0, 2.0];
+        let tau = transpose_times(&arm.jacobian(&q), &f);
+        let f_hat = force_estimate(&arm, &q, &tau);
+        assert!(f_hat.iter().all(|v| v.is_finite()));
+        // The joint torque is explained up to the damping: along a singular direction of
+        // singular value s the estimate is shrunk by λ²/(s² + λ²), here below 1 % (s > 0.8 m).
+        let tau_hat = transpose_times(&arm.jacobian(&q), &f_hat);
+        let scale = norm(&tau);
+        for (tau_hat, tau) in tau_hat.iter().zip(tau) {
+            assert_relative_eq!(*tau_hat, tau, epsilon = 0.01 * scale);
+        }
+    }
+}
