@@ -1,6 +1,6 @@
 //! One run of a scenario end to end (the paper's Fig. 1): the desired path mapped to the
-//! joint space, the true plant (the nominal model with the scenario's mass scale), the digital
-//! detector cycle with the chosen velocity estimator, and the detections found in the result.
+//! joint space, the true plant (the nominal model with the scenario's mass scale), its joint
+//! encoders, the digital detector cycle with the chosen velocity estimator, and the detections found in the result.
 
 use crate::bounds::{
     BoundsError, DEFAULT_GRID_POINTS, JointSpace, ObserverBounds, observer_bounds,
@@ -12,7 +12,8 @@ use crate::estimate::{Estimator, EstimatorKind};
 use crate::kinematics::{ElbowArm, KinematicsError};
 use crate::residual::{EnergyResidual, MomentumResidual};
 use crate::scenario::Scenario;
-use crate::simulation::{ContactPoint, Plant, Row, SimulationError, State, simulate};
+use crate::sensor::{Encoders, SensorSection};
+use crate::simulation::{ContactPoint, Plant, Row, SimulationError, State, simulate_with_sensor};
 use crate::trajectory::{JointReference, TrajectoryError};
 use dynamics::{DynamicsModel, Elbow3R, MassScaled};
 
@@ -85,6 +86,8 @@ pub struct RunOutcome<const N: usize> {
     pub k_sigma: f64,
     /// Observer gain k₀ [1/s].
     pub k0: f64,
+    /// The joint encoders the digital loop read.
+    pub sensor: SensorSection,
     /// The phases of the path.
     pub phases: Vec<Phase>,
     /// One row per sample.
@@ -163,14 +166,20 @@ pub fn run<M: DynamicsModel<3> + Clone>(
     };
     let timing = scenario.timing();
     let chosen = Estimator::new(estimator, k0).map_err(|error| setup(error.to_string()))?;
-    let rows =
-        simulate(&mut plant, &mut cycle(chosen), &forces, desired, &timing).map_err(|source| {
-            ExperimentError::Simulation {
-                scenario: name.clone(),
-                estimator,
-                source,
-            }
-        })?;
+    let mut encoders = Encoders::new(&scenario.sensor).map_err(|error| setup(error.to_string()))?;
+    let rows = simulate_with_sensor(
+        &mut plant,
+        &mut cycle(chosen),
+        &mut encoders,
+        &forces,
+        desired,
+        &timing,
+    )
+    .map_err(|source| ExperimentError::Simulation {
+        scenario: name.clone(),
+        estimator,
+        source,
+    })?;
     let phases = scenario.phases();
     let detections = detect(&rows, forces.forces(), &phases, scenario.residual.k_sigma);
     Ok(RunOutcome {
@@ -182,6 +191,7 @@ pub fn run<M: DynamicsModel<3> + Clone>(
         mass_scale: scenario.plant.mass_scale,
         k_sigma: scenario.residual.k_sigma,
         k0,
+        sensor: scenario.sensor,
         phases,
         rows,
         detections,

@@ -13,6 +13,7 @@ pub mod linalg;
 pub mod report;
 pub mod residual;
 pub mod scenario;
+pub mod sensor;
 pub mod simulation;
 pub mod trajectory;
 

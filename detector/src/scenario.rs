@@ -1,5 +1,5 @@
-//! Scenarios as data (DESIGN §4): gains, threshold, observer bounds, sample rate, plant mass
-//! scale, duration, initial state, the desired path with its phase labels and the applied
+//! Scenarios as data (DESIGN §4): gains, threshold, observer bounds, sample rate, encoders,
+//! plant mass scale, duration, initial state, the desired path with its phase labels and the applied
 //! forces, read from TOML. The paper's three variants are built into the binary
 //! ([`BUILTIN`]); any other file works the same way.
 //!
@@ -8,6 +8,7 @@
 
 use crate::detection::Phase;
 use crate::kinematics::Branch;
+use crate::sensor::SensorSection;
 use crate::simulation::{AppliedForce, ForceSchedule, Timing};
 use crate::trajectory::Path;
 use serde::Deserialize;
@@ -165,6 +166,9 @@ pub struct Scenario {
     /// Optional: forces at the end effector (`[[force]]` tables).
     #[serde(default)]
     pub force: Vec<AppliedForce>,
+    /// Optional: the joint encoders' resolution and noise (absent: exact readings).
+    #[serde(default)]
+    pub sensor: SensorSection,
 }
 
 impl Scenario {
@@ -268,6 +272,9 @@ impl Scenario {
                 }
             }
         }
+        self.sensor
+            .validate()
+            .map_err(|error| invalid(format!("sensor.{}", error.key), error.value, error.why))?;
         for (i, force) in self.force.iter().enumerate() {
             force.validate().map_err(|error| {
                 invalid(

@@ -3,6 +3,7 @@
 
 use crate::detection::{Event, Push};
 use crate::experiment::RunOutcome;
+use crate::sensor::SensorSection;
 use serde::Serialize;
 
 /// Statistics of the velocity-estimation error ‖q̇ − q̇̂‖ [rad/s] over a stretch of samples.
@@ -35,6 +36,8 @@ pub struct Summary {
     pub k_sigma: f64,
     /// Observer gain k₀ [1/s] (reported for every estimator; only the observer uses it).
     pub k0: f64,
+    /// The joint encoders: resolution [counts/rev] (`null`: exact), noise [rad] and its seed.
+    pub sensor: SensorSection,
     /// Duration [s].
     pub duration: f64,
     /// Every applied force and its outcome.
@@ -89,6 +92,7 @@ impl Summary {
             mass_scale: outcome.mass_scale,
             k_sigma: outcome.k_sigma,
             k0: outcome.k0,
+            sensor: outcome.sensor,
             duration: outcome.rows.last().map_or(0.0, |r| r.t),
             pushes: outcome.detections.pushes.clone(),
             events: outcome.detections.events.clone(),

@@ -2,7 +2,8 @@
 //! by RK4, and the digital detector cycle running at a fixed sample rate with a zero-order
 //! hold on the commanded torque.
 //!
-//! At each sample t_k = k/f_s the encoders give q(t_k); the cycle estimates q̇̂, updates r and
+//! At each sample t_k = k/f_s the encoders give q̃(t_k) (exact, or quantized and noisy:
+//! [`crate::sensor`]); the cycle estimates q̇̂, updates r and
 //! σ, and commands τ_m,k, which the plant then receives unchanged over [t_k, t_{k+1}].
 
 pub mod force;
@@ -15,6 +16,7 @@ use crate::control::Reference;
 use crate::cycle::DetectorCycle;
 use crate::estimate::{Measurement, VelocityEstimator};
 use crate::linalg::{all_finite, dot, norm};
+use crate::sensor::Encoders;
 use dynamics::DynamicsModel;
 
 /// A joint speed ‖q̇‖ [rad/s] above which a run is declared diverged: far beyond any motion
@@ -107,12 +109,35 @@ pub enum SimulationError {
 }
 
 /// Runs the sampled loop from the plant's current state for `timing.duration`, the cycle
-/// tracking `reference(t)`, and returns one [`Row`] per sample (t = 0 included). Stops with an
-/// error naming the time at the first non-finite or diverging value: no row it returns holds
-/// a NaN.
+/// tracking `reference(t)` on exact position readings, and returns one [`Row`] per sample
+/// (t = 0 included). Stops with an error naming the time at the first non-finite or diverging
+/// value: no row it returns holds a NaN.
 pub fn simulate<P, K, M, E, R, Error, const N: usize>(
     plant: &mut Plant<P, K, N>,
     cycle: &mut DetectorCycle<M, E, N>,
+    forces: &ForceSchedule,
+    reference: R,
+    timing: &Timing,
+) -> Result<Vec<Row<N>>, SimulationError>
+where
+    P: DynamicsModel<N>,
+    K: ContactPoint<N>,
+    M: DynamicsModel<N>,
+    E: VelocityEstimator<N>,
+    R: FnMut(f64) -> Result<Reference<N>, Error>,
+    Error: std::fmt::Display,
+{
+    let mut exact = Encoders::exact();
+    simulate_with_sensor(plant, cycle, &mut exact, forces, reference, timing)
+}
+
+/// [`simulate`] with the cycle reading the joint positions through `encoders` (restarted
+/// from their seed first): the controller, estimators and residuals see the readings, the
+/// rows record the true state.
+pub fn simulate_with_sensor<P, K, M, E, R, Error, const N: usize>(
+    plant: &mut Plant<P, K, N>,
+    cycle: &mut DetectorCycle<M, E, N>,
+    encoders: &mut Encoders<N>,
     forces: &ForceSchedule,
     mut reference: R,
     timing: &Timing,
@@ -141,6 +166,7 @@ where
     let intervals = timing.intervals();
     let mut rows = Vec::with_capacity(intervals + 1);
     cycle.reset();
+    encoders.reset();
     for k in 0..=intervals {
         let t = timing.time(k);
         let diverged = |what: String| SimulationError::Diverged { time: t, what };
@@ -156,7 +182,7 @@ where
             message: error.to_string(),
         })?;
         let measurement = Measurement {
-            q: state.q,
+            q: encoders.measure(&state.q),
             qd_true: state.qd,
         };
         let output = cycle
