@@ -1,11 +1,14 @@
 //! One run of a scenario end to end (the paper's Fig. 1): the desired path mapped to the
-//! joint space, the true plant (the nominal model with the scenario's mass scale), the digital
-//! detector cycle with the chosen velocity estimator and collision detector, the detections
-//! found in the result, and the isolation and identification of each event.
+//! joint space, the true plant (the nominal model with the scenario's mass scale), its joint
+//! encoders, the digital detector cycle with the chosen velocity estimator and collision
+//! detector, the detections found in the result, and the isolation and identification of each
+//! event.
 //!
 //! Momentum thresholds the scenario does not give are calibrated first, on a run of the same
 //! scenario without its forces ([`crate::collision::MomentumCalibration`]): what a user does
-//! on a real arm by recording its task once without contact.
+//! on a real arm by recording its task once without contact. That run draws its encoder noise
+//! from the next seed (`sensor.seed + 1`), so that the thresholds are not fitted to the very
+//! noise of the run they judge.
 
 use crate::bounds::{
     BoundsError, DEFAULT_GRID_POINTS, JointSpace, ObserverBounds, observer_bounds,
@@ -21,8 +24,9 @@ use crate::identification::{Identification, identify};
 use crate::kinematics::{ElbowArm, KinematicsError};
 use crate::residual::{EnergyResidual, MomentumResidual};
 use crate::scenario::Scenario;
+use crate::sensor::{Encoders, SensorSection};
 use crate::simulation::{
-    ContactPoint, ForceSchedule, Plant, Row, SimulationError, State, simulate,
+    ContactPoint, ForceSchedule, Plant, Row, SimulationError, State, simulate_with_sensor,
 };
 use crate::trajectory::{JointReference, TrajectoryError};
 use dynamics::{DynamicsModel, Elbow3R, MassScaled};
@@ -105,6 +109,8 @@ pub struct RunOutcome<const N: usize> {
     pub k_sigma: f64,
     /// Observer gain k₀ [1/s].
     pub k0: f64,
+    /// The joint encoders the digital loop read.
+    pub sensor: SensorSection,
     /// The phases of the path.
     pub phases: Vec<Phase>,
     /// One row per sample.
@@ -179,8 +185,9 @@ pub fn run<M: DynamicsModel<3> + Clone>(
         })
     };
     let timing = scenario.timing();
-    // One run from the initial state under `forces`, with `detector`.
-    let simulate_with = |forces: &ForceSchedule, detector: Detector<3>| {
+    // One run from the initial state under `forces`, read by encoders as `sensor` describes,
+    // with `detector`.
+    let simulate_with = |forces: &ForceSchedule, sensor: &SensorSection, detector: Detector<3>| {
         let mut plant = Plant::new(
             plant_model.clone(),
             *arm,
@@ -191,12 +198,19 @@ pub fn run<M: DynamicsModel<3> + Clone>(
         );
         let chosen = Estimator::new(estimator, k0).map_err(|error| setup(error.to_string()))?;
         let mut cycle = cycle(chosen).with_detector(detector, arming);
-        simulate(&mut plant, &mut cycle, forces, &desired, &timing).map_err(|source| {
-            ExperimentError::Simulation {
-                scenario: name.clone(),
-                estimator,
-                source,
-            }
+        let mut encoders = Encoders::new(sensor).map_err(|error| setup(error.to_string()))?;
+        simulate_with_sensor(
+            &mut plant,
+            &mut cycle,
+            &mut encoders,
+            forces,
+            &desired,
+            &timing,
+        )
+        .map_err(|source| ExperimentError::Simulation {
+            scenario: name.clone(),
+            estimator,
+            source,
         })
     };
     let paper_detector = Detector::Energy(EnergyThreshold { threshold });
@@ -205,14 +219,18 @@ pub fn run<M: DynamicsModel<3> + Clone>(
         None => {
             let calibration = detection.calibration();
             let no_forces = ForceSchedule::new(Vec::new()).map_err(|e| setup(e.to_string()))?;
-            let force_free = simulate_with(&no_forces, paper_detector)?;
+            let other_noise = SensorSection {
+                seed: scenario.sensor.seed.wrapping_add(1),
+                ..scenario.sensor
+            };
+            let force_free = simulate_with(&no_forces, &other_noise, paper_detector)?;
             let samples = force_free.iter().map(|row| (row.t, &row.r));
             (calibration.thresholds(samples), Some(calibration))
         }
     };
     let detector = Detector::new(detection.detector, threshold, momentum_thresholds)
         .map_err(|error| setup(format!("`detection`: {error}")))?;
-    let rows = simulate_with(&forces, detector)?;
+    let rows = simulate_with(&forces, &scenario.sensor, detector)?;
     let phases = scenario.phases();
     // An event is explained by a force up to five time constants of the slowest residual
     // filter the detector reads.
@@ -252,6 +270,7 @@ pub fn run<M: DynamicsModel<3> + Clone>(
         mass_scale: scenario.plant.mass_scale,
         k_sigma: scenario.residual.k_sigma,
         k0,
+        sensor: scenario.sensor,
         phases,
         rows,
         detections,

@@ -7,6 +7,7 @@ use crate::collision::MomentumCalibration;
 use crate::detection::{Event, Push};
 use crate::experiment::RunOutcome;
 use crate::identification::{EventIdentification, PushIdentification};
+use crate::sensor::SensorSection;
 use serde::Serialize;
 
 /// A push with how well its force was identified.
@@ -70,6 +71,8 @@ pub struct Summary {
     pub k_sigma: f64,
     /// Observer gain k₀ [1/s] (reported for every estimator; only the observer uses it).
     pub k0: f64,
+    /// The joint encoders: resolution [counts/rev] (`null`: exact), noise [rad] and its seed.
+    pub sensor: SensorSection,
     /// Duration [s].
     pub duration: f64,
     /// Every applied force and its outcome.
@@ -128,6 +131,7 @@ impl Summary {
             mass_scale: outcome.mass_scale,
             k_sigma: outcome.k_sigma,
             k0: outcome.k0,
+            sensor: outcome.sensor,
             duration: outcome.rows.last().map_or(0.0, |r| r.t),
             pushes: (outcome.detections.pushes.iter())
                 .zip(&outcome.identification.pushes)
