@@ -15,6 +15,7 @@ pub mod residual;
 pub mod scenario;
 pub mod sensor;
 pub mod simulation;
+pub mod sweep;
 pub mod trajectory;
 
 #[cfg(test)]

@@ -3,6 +3,7 @@
 mod eval;
 mod paper;
 mod run;
+mod sweep;
 
 use clap::{Parser, Subcommand};
 
@@ -23,6 +24,9 @@ enum Command {
     Run(run::RunArgs),
     /// Run every experiment of the paper and write a report comparing with its results.
     Paper(paper::PaperArgs),
+    /// Run a grid of thresholds × estimators × sensors × mass errors in parallel and write
+    /// the trade-off between false alarms, missed pushes and detection delay.
+    Sweep(sweep::SweepArgs),
 }
 
 /// Runs the chosen subcommand.
@@ -31,5 +35,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Eval(args) => eval::run(args),
         Command::Run(args) => run::run(args),
         Command::Paper(args) => paper::run(args),
+        Command::Sweep(args) => sweep::run(args),
     }
 }

@@ -1,0 +1,186 @@
+//! `detector sweep`: a grid of runs of one scenario, in parallel, written as `sweep.csv` and
+//! the trade-off figure `tradeoff.svg`.
+
+use anyhow::Context as _;
+use detector::estimate::EstimatorKind;
+use detector::experiment::{ModelChoice, Setup};
+use detector::report::{StagedFiles, stage};
+use detector::scenario::Scenario;
+use detector::sweep::values::{Bound, parse_counts, parse_names, parse_reals};
+use detector::sweep::{Grid, plot, table, tradeoff};
+use indicatif::{ProgressBar, ProgressStyle};
+use std::io::IsTerminal as _;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Arguments of `detector sweep`.
+#[derive(Debug, clap::Args)]
+#[command(after_help = "\
+Every dimension takes a comma-separated list of values and ranges START:END:COUNT (COUNT \
+evenly spaced values, both ends included): `--thresholds 2:20:10` is 2, 4, ..., 20; \
+`--noise 0,1e-5,1e-4`. Every combination is one grid point; the default grid is \
+10 thresholds × 2 estimators × 1 detector × 2 noise levels × 5 mass scales = 200 points.
+
+Each grid point but for its threshold is simulated once (the residuals do not depend on ρ) \
+and its events are found at every threshold; the points run in parallel on every core, with \
+a progress bar when stderr is a terminal.
+
+Writes DIR/sweep.csv (one row per grid point: the grid values, then pushes, detected, \
+missed, false alarms, mean and max detection delay, velocity-estimation error; a diverged \
+run is a row with status `diverged: ...`) and DIR/tradeoff.svg (missed pushes against false \
+alarms, and mean detection delay against ρ, one curve per estimator, averaged over the other \
+dimensions), and prints those curves. Nothing is written if the sweep fails.")]
+pub struct SweepArgs {
+    /// Base scenario: a built-in name (`ideal`, `uncertain`, `compliant`) or the path of a
+    /// scenario file; every grid point is this scenario with the grid's values.
+    #[arg(default_value = "ideal")]
+    pub scenario: String,
+    /// Thresholds ρ of the energy residual [W].
+    #[arg(
+        long,
+        value_name = "LIST",
+        default_value = "2:20:10",
+        allow_hyphen_values = true
+    )]
+    pub thresholds: String,
+    /// Velocity estimators: observer, finite-difference, true-velocity.
+    #[arg(
+        long,
+        value_name = "LIST",
+        default_value = "observer,finite-difference"
+    )]
+    pub estimators: String,
+    /// Collision detectors: energy (|σ| ≥ ρ, eq. 25).
+    #[arg(long, value_name = "LIST", default_value = "energy")]
+    pub detectors: String,
+    /// Standard deviations of the Gaussian noise on every measured q [rad].
+    #[arg(
+        long,
+        value_name = "LIST",
+        default_value = "0,1e-5",
+        allow_hyphen_values = true
+    )]
+    pub noise: String,
+    /// Encoder resolutions [counts per revolution]: whole numbers, powers like 2^18, or
+    /// `exact` [default: the scenario's].
+    #[arg(long, value_name = "LIST", allow_hyphen_values = true)]
+    pub encoder_counts: Option<String>,
+    /// Plant mass scales (true masses ÷ nominal; 1.05 is the paper's +5 %).
+    #[arg(
+        long,
+        value_name = "LIST",
+        default_value = "0.9:1.1:5",
+        allow_hyphen_values = true
+    )]
+    pub mass_scales: String,
+    /// Sample rates of the controller, estimators and residuals [Hz] [default: the scenario's].
+    #[arg(long, value_name = "LIST", allow_hyphen_values = true)]
+    pub sample_rates: Option<String>,
+    /// Seed of the sensor noise, the same for every grid point [default: the scenario's].
+    #[arg(long, value_name = "N")]
+    pub seed: Option<u64>,
+    /// Dynamics model of the controller, observer, residuals and plant.
+    #[arg(long, default_value = ModelChoice::DEFAULT.name(), value_parser = ModelChoice::NAMES)]
+    pub model: String,
+    /// Output folder.
+    #[arg(long, value_name = "DIR", default_value = "out/sweep")]
+    pub out: PathBuf,
+}
+
+/// The `--detectors` values: only the energy detector exists so far.
+fn detector(name: &str) -> Result<&'static str, String> {
+    match name {
+        "energy" => Ok("energy"),
+        "momentum" | "combined" => Err(format!(
+            "`{name}` is not available yet (only `energy`, the paper's |σ| ≥ ρ)"
+        )),
+        other => Err(format!("unknown detector `{other}` (expected energy)")),
+    }
+}
+
+/// Runs `detector sweep`.
+pub fn run(args: SweepArgs) -> anyhow::Result<()> {
+    let mut scenario = Scenario::load(&args.scenario)?;
+    if let Some(seed) = args.seed {
+        scenario.sensor.seed = seed;
+    }
+    let thresholds = parse_reals("--thresholds", &args.thresholds, Bound::Positive)?;
+    let estimators = parse_names(
+        "--estimators",
+        &args.estimators,
+        str::parse::<EstimatorKind>,
+    )?;
+    parse_names("--detectors", &args.detectors, detector)?;
+    let noise_std = parse_reals("--noise", &args.noise, Bound::NonNegative)?;
+    let encoder_counts = match &args.encoder_counts {
+        Some(text) => parse_counts("--encoder-counts", text)?,
+        None => vec![scenario.sensor.encoder_counts],
+    };
+    let mass_scales = parse_reals("--mass-scales", &args.mass_scales, Bound::Positive)?;
+    let sample_rates_hz = match &args.sample_rates {
+        Some(text) => parse_reals("--sample-rates", text, Bound::Positive)?,
+        None => vec![scenario.sample_rate_hz],
+    };
+    let grid = Grid {
+        thresholds,
+        estimators,
+        mass_scales,
+        sample_rates_hz,
+        encoder_counts,
+        noise_std,
+    };
+    let setup = Setup::new(args.model.parse()?)?;
+
+    let progress = if std::io::stderr().is_terminal() {
+        ProgressBar::new(grid.len() as u64).with_style(
+            ProgressStyle::with_template(
+                "{bar:40.cyan/blue} {pos}/{len} grid points, {elapsed} elapsed, ETA {eta}",
+            )?
+            .progress_chars("=> "),
+        )
+    } else {
+        ProgressBar::hidden()
+    };
+    let started = Instant::now();
+    let outcomes = detector::sweep::run(&setup, &scenario, &grid, &|n| progress.inc(n))?;
+    let elapsed = started.elapsed();
+    progress.finish_and_clear();
+
+    let curves = tradeoff::curves(&outcomes);
+    let simulations = grid.conditions().len();
+    let caption = format!(
+        "{}: {} grid points; each point a mean over {} runs ({} noise × {} resolution × {} mass × {} rate)",
+        scenario.name,
+        grid.len(),
+        simulations / grid.estimators.len(),
+        grid.noise_std.len(),
+        grid.encoder_counts.len(),
+        grid.mass_scales.len(),
+        grid.sample_rates_hz.len(),
+    );
+    let csv = table::to_csv(&scenario.name, scenario.sensor.seed, &outcomes)?;
+    let svg = plot::tradeoff_svg(&curves, &caption)?;
+    let mut files = StagedFiles::new();
+    let csv_path = args.out.join("sweep.csv");
+    let svg_path = args.out.join("tradeoff.svg");
+    stage(&mut files, &csv_path, csv.as_bytes())?;
+    stage(&mut files, &svg_path, svg.as_bytes())?;
+    files
+        .commit()
+        .with_context(|| format!("writing into `{}`", args.out.display()))?;
+    let diverged = outcomes.iter().filter(|o| o.result.is_err()).count();
+    let note = if diverged > 0 {
+        format!(", {diverged} diverged (status in the CSV)")
+    } else {
+        String::new()
+    };
+    super::run::print_stdout(&format!(
+        "{}\n{} grid points from {simulations} simulations in {:.2} s on {} threads{note}\nwrote {} and {}\n",
+        tradeoff::text_table(&curves),
+        grid.len(),
+        elapsed.as_secs_f64(),
+        rayon::current_num_threads(),
+        csv_path.display(),
+        svg_path.display(),
+    ))
+}

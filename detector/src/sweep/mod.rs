@@ -1,0 +1,291 @@
+//! `detector sweep`: one scenario run over a grid — thresholds × estimators × noise levels ×
+//! encoder resolutions × plant mass scales × sample rates — in parallel, each grid point
+//! summarized by its detection outcome and its velocity-estimation error.
+//!
+//! The residual traces do not depend on the threshold ρ: ρ enters only the collision signal
+//! Π = |σ| ≥ ρ (eq. 25), and nothing in the loop reads Π back. So every *condition* (a grid
+//! point but for its threshold) is simulated once, and its events are found at each threshold
+//! from that one σ trace, exactly as a single run at that threshold finds them
+//! (`tests/sweep.rs` compares grid points with single runs).
+
+pub mod plot;
+pub mod table;
+pub mod tradeoff;
+pub mod values;
+
+use crate::detection::{Detections, collision_signal, detect};
+use crate::estimate::EstimatorKind;
+use crate::experiment::{ExperimentError, RunOutcome, Setup};
+use crate::report::STARTUP_END;
+use crate::report::summary::{ErrorStats, velocity_error};
+use crate::scenario::{Scenario, ScenarioError};
+use crate::simulation::AppliedForce;
+use rayon::prelude::*;
+
+/// The grid: every combination of these values is one run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Grid {
+    /// Thresholds ρ [W] of the energy residual.
+    pub thresholds: Vec<f64>,
+    /// Velocity estimators.
+    pub estimators: Vec<EstimatorKind>,
+    /// Plant mass scales (true masses ÷ nominal; 1.05 is the paper's +5 %).
+    pub mass_scales: Vec<f64>,
+    /// Sample rates of the digital loop [Hz].
+    pub sample_rates_hz: Vec<f64>,
+    /// Encoder resolutions [counts per revolution], `None` for exact readings.
+    pub encoder_counts: Vec<Option<i64>>,
+    /// Standard deviations of the noise on q [rad].
+    pub noise_std: Vec<f64>,
+}
+
+/// A grid point but for its threshold: what one simulation runs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Condition {
+    /// Velocity estimator.
+    pub estimator: EstimatorKind,
+    /// Plant mass scale.
+    pub mass_scale: f64,
+    /// Sample rate [Hz].
+    pub sample_rate_hz: f64,
+    /// Encoder resolution [counts per revolution], `None` for exact readings.
+    pub encoder_counts: Option<i64>,
+    /// Standard deviation of the noise on q [rad].
+    pub noise_std: f64,
+}
+
+/// One point of the grid.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GridPoint {
+    /// Everything but the threshold.
+    pub condition: Condition,
+    /// Threshold ρ [W].
+    pub threshold: f64,
+}
+
+impl Grid {
+    /// The conditions, estimator outermost, then mass scale, sample rate, resolution, noise.
+    pub fn conditions(&self) -> Vec<Condition> {
+        let mut conditions = Vec::new();
+        for &estimator in &self.estimators {
+            for &mass_scale in &self.mass_scales {
+                for &sample_rate_hz in &self.sample_rates_hz {
+                    for &encoder_counts in &self.encoder_counts {
+                        for &noise_std in &self.noise_std {
+                            conditions.push(Condition {
+                                estimator,
+                                mass_scale,
+                                sample_rate_hz,
+                                encoder_counts,
+                                noise_std,
+                            });
+                        }
+                    }
+                }
+            }
+        }
+        conditions
+    }
+
+    /// The number of grid points.
+    pub fn len(&self) -> usize {
+        self.thresholds.len()
+            * self.estimators.len()
+            * self.mass_scales.len()
+            * self.sample_rates_hz.len()
+            * self.encoder_counts.len()
+            * self.noise_std.len()
+    }
+
+    /// Whether the grid has no point (some dimension has no value).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+impl Condition {
+    /// `base` with this condition's mass scale, sample rate and sensor, and threshold ρ [W]:
+    /// the scenario a single `detector run` of this grid point reads. Checked like a file.
+    pub fn scenario(&self, base: &Scenario, threshold: f64) -> Result<Scenario, ScenarioError> {
+        let mut scenario = base.clone();
+        scenario.plant.mass_scale = self.mass_scale;
+        scenario.sample_rate_hz = self.sample_rate_hz;
+        scenario.sensor.encoder_counts = self.encoder_counts;
+        scenario.sensor.noise_std = self.noise_std;
+        scenario.detection.threshold = threshold;
+        scenario.validate(&base.name)?;
+        Ok(scenario)
+    }
+}
+
+/// What one grid point found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Metrics {
+    /// Number of applied forces.
+    pub pushes: usize,
+    /// Names of the pushes detected, in the scenario's order.
+    pub detected_pushes: Vec<String>,
+    /// Number of pushes not detected.
+    pub missed: usize,
+    /// Number of incorrect events (false alarms), the start-up one included.
+    pub false_alarms: usize,
+    /// Number of incorrect events that begin after the start-up ([`STARTUP_END`]).
+    pub false_alarms_after_startup: usize,
+    /// Mean time from a detected push's start to its detection [s], `None` if none was.
+    pub mean_delay: Option<f64>,
+    /// Longest such delay [s].
+    pub max_delay: Option<f64>,
+    /// ‖q̇ − q̇̂‖ over the whole run [rad/s].
+    pub velocity_error: ErrorStats,
+    /// ‖q̇ − q̇̂‖ after the start-up [rad/s].
+    pub velocity_error_after_startup: ErrorStats,
+}
+
+impl Metrics {
+    /// The metrics of `detections` found in a run whose velocity errors are given.
+    pub fn of(
+        detections: &Detections,
+        velocity_error: ErrorStats,
+        velocity_error_after_startup: ErrorStats,
+    ) -> Metrics {
+        let delays: Vec<f64> = detections.pushes.iter().filter_map(|p| p.delay).collect();
+        Metrics {
+            pushes: detections.pushes.len(),
+            detected_pushes: detections
+                .pushes
+                .iter()
+                .filter(|p| p.detected)
+                .map(|p| p.name.clone())
+                .collect(),
+            missed: detections.missed,
+            false_alarms: detections.false_alarms,
+            false_alarms_after_startup: detections
+                .events
+                .iter()
+                .filter(|e| !e.correct && e.start >= STARTUP_END)
+                .count(),
+            mean_delay: (!delays.is_empty())
+                .then(|| delays.iter().sum::<f64>() / delays.len() as f64),
+            max_delay: delays.iter().copied().reduce(f64::max),
+            velocity_error,
+            velocity_error_after_startup,
+        }
+    }
+
+    /// The metrics of a single run, as [`detector run`](crate::experiment::run) reports it.
+    pub fn of_run(outcome: &RunOutcome<3>) -> Metrics {
+        Metrics::of(
+            &outcome.detections,
+            velocity_error(outcome, f64::NEG_INFINITY),
+            velocity_error(outcome, STARTUP_END),
+        )
+    }
+}
+
+/// The result of one grid point: its metrics, or why its simulation stopped.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointOutcome {
+    /// The grid point.
+    pub point: GridPoint,
+    /// Its metrics, or the simulation error (a diverging closed loop) as text.
+    pub result: Result<Metrics, String>,
+}
+
+/// A sweep that could not run: a condition the scenario rejects, or a run that could not be
+/// set up. (A simulation that diverges is not an error: its grid points say so.)
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SweepError {
+    /// A grid value makes the scenario invalid.
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    /// A run could not be set up.
+    #[error(transparent)]
+    Experiment(#[from] ExperimentError),
+    /// The grid has no point.
+    #[error("the grid is empty")]
+    Empty,
+}
+
+/// Runs every point of `grid` on `base` with `setup`'s model, the conditions in parallel
+/// (rayon's pool), and calls `progress(n)` each time `n` more grid points are done. The
+/// outcomes come in grid order: [`Grid::conditions`], thresholds innermost.
+pub fn run(
+    setup: &Setup,
+    base: &Scenario,
+    grid: &Grid,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Result<Vec<PointOutcome>, SweepError> {
+    if grid.is_empty() {
+        return Err(SweepError::Empty);
+    }
+    let forces = base.forces().map_err(|error| ExperimentError::Setup {
+        scenario: base.name.clone(),
+        message: error.to_string(),
+    })?;
+    let per_condition = grid
+        .conditions()
+        .par_iter()
+        .map(|condition| {
+            let outcomes =
+                run_condition(setup, base, forces.forces(), *condition, &grid.thresholds);
+            progress(grid.thresholds.len() as u64);
+            outcomes
+        })
+        .collect::<Result<Vec<_>, SweepError>>()?;
+    Ok(per_condition.into_iter().flatten().collect())
+}
+
+/// One simulation of `condition`, its events found at every threshold.
+fn run_condition(
+    setup: &Setup,
+    base: &Scenario,
+    forces: &[AppliedForce],
+    condition: Condition,
+    thresholds: &[f64],
+) -> Result<Vec<PointOutcome>, SweepError> {
+    let scenario = condition.scenario(base, thresholds[0])?;
+    let point = |threshold| GridPoint {
+        condition,
+        threshold,
+    };
+    let mut outcome = match setup.run(&scenario, condition.estimator) {
+        Ok(outcome) => outcome,
+        Err(ExperimentError::Simulation { source, .. }) => {
+            let message = source.to_string();
+            return Ok(thresholds
+                .iter()
+                .map(|&threshold| PointOutcome {
+                    point: point(threshold),
+                    result: Err(message.clone()),
+                })
+                .collect());
+        }
+        Err(other) => return Err(other.into()),
+    };
+    let whole = velocity_error(&outcome, f64::NEG_INFINITY);
+    let settled = velocity_error(&outcome, STARTUP_END);
+    Ok(thresholds
+        .iter()
+        .map(|&threshold| {
+            let detections = detections_at(&mut outcome, forces, threshold);
+            PointOutcome {
+                point: point(threshold),
+                result: Ok(Metrics::of(&detections, whole, settled)),
+            }
+        })
+        .collect())
+}
+
+/// The detections of `outcome` at threshold ρ [W]: Π = |σ| ≥ ρ recomputed on every recorded
+/// sample (σ does not depend on ρ), then the events classified as the run classifies them.
+fn detections_at(
+    outcome: &mut RunOutcome<3>,
+    forces: &[AppliedForce],
+    threshold: f64,
+) -> Detections {
+    for row in &mut outcome.rows {
+        row.collision = collision_signal(row.sigma, threshold);
+    }
+    outcome.threshold = threshold;
+    detect(&outcome.rows, forces, &outcome.phases, outcome.k_sigma)
+}

@@ -1,0 +1,163 @@
+//! The sweep's figure, `tradeoff.svg`: on the left the ROC-style trade-off, missed pushes
+//! against false alarms after the start-up, one curve per estimator through its thresholds
+//! (each point labelled with its ρ); on the right the mean detection delay against ρ.
+
+use super::tradeoff::Curve;
+use crate::report::plot::PlotError;
+use plotters::prelude::*;
+use std::ops::Range;
+
+const WIDTH: u32 = 1200;
+const HEIGHT: u32 = 480;
+const COLORS: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+];
+
+fn draw_error<E: std::fmt::Debug>(error: E) -> PlotError {
+    PlotError {
+        figure: "tradeoff".into(),
+        message: format!("{error:?}"),
+    }
+}
+
+/// A range over 0 and every finite value, padded so that markers on its edges show.
+fn from_zero(values: impl Iterator<Item = f64>) -> Range<f64> {
+    let (low, high) = values
+        .filter(|v| v.is_finite())
+        .fold((0.0f64, 0.0f64), |(l, h), v| (l.min(v), h.max(v)));
+    let pad = ((high - low) * 0.06).max(0.02);
+    (low - pad)..(high + pad)
+}
+
+/// The trade-off figure of `curves`; `caption` says what the means run over.
+pub fn tradeoff_svg(curves: &[Curve], caption: &str) -> Result<String, PlotError> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (WIDTH, HEIGHT)).into_drawing_area();
+        root.fill(&WHITE).map_err(draw_error)?;
+        let root = root
+            .titled(caption, ("sans-serif", 16))
+            .map_err(draw_error)?;
+        let (left, right) = root.split_horizontally(WIDTH / 2);
+        let points = || curves.iter().flat_map(|c| c.points.iter());
+
+        // Left: missed pushes against false alarms, through the thresholds. False alarms span
+        // decades (a noisy finite difference raises hundreds), so the axis is logarithmic;
+        // a mean of 0 is drawn at its left edge, half the smallest non-zero mean (1/runs).
+        let runs = points().map(|p| p.runs).max().unwrap_or(1).max(1);
+        let floor = 0.5 / runs as f64;
+        let x_of = |false_alarms: f64| false_alarms.max(floor);
+        let x_high = points()
+            .map(|p| p.false_alarms_after_startup)
+            .filter(|v| v.is_finite())
+            .fold(1.0, f64::max);
+        let y_range = from_zero(points().map(|p| p.missed));
+        let mut chart = ChartBuilder::on(&left)
+            .caption(
+                "missed pushes vs false alarms (labels: ρ [W])",
+                ("sans-serif", 15),
+            )
+            .margin(10)
+            .x_label_area_size(36)
+            .y_label_area_size(50)
+            .build_cartesian_2d((0.8 * floor..1.5 * x_high).log_scale(), y_range)
+            .map_err(draw_error)?;
+        chart
+            .configure_mesh()
+            .x_desc(format!(
+                "false alarms after the start-up, per run (log; 0 drawn at {floor})"
+            ))
+            .y_desc("missed pushes per run")
+            .light_line_style(WHITE.mix(0.0))
+            .draw()
+            .map_err(draw_error)?;
+        // Pixel boxes of the labels drawn so far, so that crowded labels are skipped.
+        let mut taken: Vec<(i32, i32)> = Vec::new();
+        for (i, curve) in curves.iter().enumerate() {
+            let color = COLORS[i % COLORS.len()];
+            let finished: Vec<_> = curve.points.iter().filter(|p| p.runs > 0).collect();
+            let xy: Vec<(f64, f64)> = finished
+                .iter()
+                .map(|p| (x_of(p.false_alarms_after_startup), p.missed))
+                .collect();
+            chart
+                .draw_series(LineSeries::new(xy.clone(), color.stroke_width(2)).point_size(4))
+                .map_err(draw_error)?
+                .label(curve.label())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color));
+            let mut labels = Vec::new();
+            for (p, at) in finished.iter().zip(xy) {
+                let (px, py) = chart.backend_coord(&at);
+                if taken
+                    .iter()
+                    .all(|&(x, y)| (x - px).abs() > 20 || (y - py).abs() > 12)
+                {
+                    taken.push((px, py));
+                    labels.push(
+                        EmptyElement::at(at)
+                            + Text::new(
+                                format!("{}", p.threshold),
+                                (5, -15),
+                                ("sans-serif", 12).into_font().color(&color),
+                            ),
+                    );
+                }
+            }
+            chart.draw_series(labels).map_err(draw_error)?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK.mix(0.3))
+            .draw()
+            .map_err(draw_error)?;
+
+        // Right: mean detection delay against the threshold.
+        let thresholds = || points().map(|p| p.threshold);
+        let t_low = thresholds().fold(f64::INFINITY, f64::min);
+        let t_high = thresholds().fold(f64::NEG_INFINITY, f64::max);
+        let t_pad = ((t_high - t_low) * 0.05).max(0.5);
+        let delay_range = from_zero(points().filter_map(|p| p.mean_delay));
+        let mut chart = ChartBuilder::on(&right)
+            .caption("mean detection delay per threshold", ("sans-serif", 15))
+            .margin(10)
+            .x_label_area_size(36)
+            .y_label_area_size(56)
+            .build_cartesian_2d((t_low - t_pad)..(t_high + t_pad), delay_range)
+            .map_err(draw_error)?;
+        chart
+            .configure_mesh()
+            .x_desc("threshold ρ [W]")
+            .y_desc("mean delay of the detected pushes [s]")
+            .light_line_style(WHITE.mix(0.0))
+            .draw()
+            .map_err(draw_error)?;
+        for (i, curve) in curves.iter().enumerate() {
+            let color = COLORS[i % COLORS.len()];
+            let xy = curve
+                .points
+                .iter()
+                .filter_map(|p| p.mean_delay.map(|d| (p.threshold, d)));
+            chart
+                .draw_series(LineSeries::new(xy, color.stroke_width(2)).point_size(4))
+                .map_err(draw_error)?
+                .label(curve.label())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color));
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK.mix(0.3))
+            .draw()
+            .map_err(draw_error)?;
+        root.present().map_err(draw_error)?;
+    }
+    Ok(svg)
+}

@@ -1,0 +1,76 @@
+//! `sweep.csv`: one row per grid point, the grid values then the outcomes. Units: W, Hz,
+//! counts per revolution, rad, s, rad/s. An empty `encoder_counts` is an exact sensor; empty
+//! outcome cells are undefined (no push detected, or a diverged run, whose `status` says why).
+
+use super::PointOutcome;
+use serde::Serialize;
+
+/// One CSV row.
+#[derive(Debug, Serialize)]
+struct CsvRow<'a> {
+    scenario: &'a str,
+    estimator: &'static str,
+    detector: &'static str,
+    threshold: f64,
+    mass_scale: f64,
+    sample_rate_hz: f64,
+    encoder_counts: Option<i64>,
+    noise_std: f64,
+    seed: u64,
+    status: String,
+    pushes: Option<usize>,
+    detected: Option<usize>,
+    missed: Option<usize>,
+    detected_pushes: Option<String>,
+    false_alarms: Option<usize>,
+    false_alarms_after_startup: Option<usize>,
+    mean_delay: Option<f64>,
+    max_delay: Option<f64>,
+    velocity_error_rms: Option<f64>,
+    velocity_error_max: Option<f64>,
+    velocity_error_rms_after_startup: Option<f64>,
+    velocity_error_max_after_startup: Option<f64>,
+}
+
+/// The CSV text of a sweep of scenario `scenario` with noise seed `seed`.
+pub fn to_csv(scenario: &str, seed: u64, outcomes: &[PointOutcome]) -> Result<String, csv::Error> {
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    for outcome in outcomes {
+        let point = &outcome.point;
+        let condition = &point.condition;
+        let metrics = outcome.result.as_ref().ok();
+        writer.serialize(CsvRow {
+            scenario,
+            estimator: condition.estimator.name(),
+            detector: "energy",
+            threshold: point.threshold,
+            mass_scale: condition.mass_scale,
+            sample_rate_hz: condition.sample_rate_hz,
+            encoder_counts: condition.encoder_counts,
+            noise_std: condition.noise_std,
+            seed,
+            status: match &outcome.result {
+                Ok(_) => "ok".to_owned(),
+                Err(message) => format!("diverged: {message}"),
+            },
+            pushes: metrics.map(|m| m.pushes),
+            detected: metrics.map(|m| m.detected_pushes.len()),
+            missed: metrics.map(|m| m.missed),
+            detected_pushes: metrics.map(|m| m.detected_pushes.join(";")),
+            false_alarms: metrics.map(|m| m.false_alarms),
+            false_alarms_after_startup: metrics.map(|m| m.false_alarms_after_startup),
+            mean_delay: metrics.and_then(|m| m.mean_delay),
+            max_delay: metrics.and_then(|m| m.max_delay),
+            velocity_error_rms: metrics.map(|m| m.velocity_error.rms),
+            velocity_error_max: metrics.map(|m| m.velocity_error.max),
+            velocity_error_rms_after_startup: metrics.map(|m| m.velocity_error_after_startup.rms),
+            velocity_error_max_after_startup: metrics.map(|m| m.velocity_error_after_startup.max),
+        })?;
+    }
+    let bytes = writer
+        .into_inner()
+        .map_err(|error| csv::Error::from(error.into_error()))?;
+    String::from_utf8(bytes).map_err(|error| {
+        csv::Error::from(std::io::Error::new(std::io::ErrorKind::InvalidData, error))
+    })
+}

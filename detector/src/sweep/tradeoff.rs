@@ -1,0 +1,219 @@
+//! The trade-off curves of a sweep (ROC-style): for each estimator and each threshold ρ, the
+//! false alarms, the missed pushes and the detection delay, averaged over the other grid
+//! dimensions (noise levels, resolutions, mass scales, sample rates).
+
+use super::PointOutcome;
+use crate::estimate::EstimatorKind;
+use serde::Serialize;
+
+/// One threshold of a curve: means over the runs of the other grid dimensions.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TradeoffPoint {
+    /// Threshold ρ [W].
+    pub threshold: f64,
+    /// Runs averaged (those that finished).
+    pub runs: usize,
+    /// Runs whose simulation diverged (left out of the means).
+    pub diverged: usize,
+    /// False alarms per run, the start-up one included.
+    pub false_alarms: f64,
+    /// False alarms per run after the start-up.
+    pub false_alarms_after_startup: f64,
+    /// Missed pushes per run.
+    pub missed: f64,
+    /// Mean detection delay over every detected push of these runs [s], `None` if none was.
+    pub mean_delay: Option<f64>,
+}
+
+/// The curve of one estimator, thresholds ascending.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Curve {
+    /// Velocity estimator.
+    pub estimator: EstimatorKind,
+    /// One point per threshold.
+    pub points: Vec<TradeoffPoint>,
+}
+
+impl Curve {
+    /// The curve's label in figures and tables.
+    pub fn label(&self) -> String {
+        self.estimator.to_string()
+    }
+}
+
+/// The curves of `outcomes`, estimators in order of first appearance.
+pub fn curves(outcomes: &[PointOutcome]) -> Vec<Curve> {
+    let mut estimators: Vec<EstimatorKind> = Vec::new();
+    let mut thresholds: Vec<f64> = Vec::new();
+    for outcome in outcomes {
+        if !estimators.contains(&outcome.point.condition.estimator) {
+            estimators.push(outcome.point.condition.estimator);
+        }
+        if !thresholds.contains(&outcome.point.threshold) {
+            thresholds.push(outcome.point.threshold);
+        }
+    }
+    thresholds.sort_by(f64::total_cmp);
+    estimators
+        .into_iter()
+        .map(|estimator| Curve {
+            estimator,
+            points: thresholds
+                .iter()
+                .map(|&threshold| {
+                    point(outcomes.iter().filter(|o| {
+                        o.point.condition.estimator == estimator && o.point.threshold == threshold
+                    }))
+                    .with_threshold(threshold)
+                })
+                .collect(),
+        })
+        .collect()
+}
+
+impl TradeoffPoint {
+    fn with_threshold(self, threshold: f64) -> Self {
+        TradeoffPoint { threshold, ..self }
+    }
+}
+
+/// The means over some grid points (of one threshold).
+fn point<'a>(outcomes: impl Iterator<Item = &'a PointOutcome>) -> TradeoffPoint {
+    let (mut runs, mut diverged) = (0usize, 0usize);
+    let (mut false_alarms, mut late, mut missed) = (0usize, 0usize, 0usize);
+    let (mut delay_sum, mut detected) = (0.0, 0usize);
+    for outcome in outcomes {
+        match &outcome.result {
+            Ok(metrics) => {
+                runs += 1;
+                false_alarms += metrics.false_alarms;
+                late += metrics.false_alarms_after_startup;
+                missed += metrics.missed;
+                if let Some(mean) = metrics.mean_delay {
+                    let n = metrics.detected_pushes.len();
+                    delay_sum += mean * n as f64;
+                    detected += n;
+                }
+            }
+            Err(_) => diverged += 1,
+        }
+    }
+    let per_run = |count: usize| {
+        if runs == 0 {
+            f64::NAN
+        } else {
+            count as f64 / runs as f64
+        }
+    };
+    TradeoffPoint {
+        threshold: f64::NAN,
+        runs,
+        diverged,
+        false_alarms: per_run(false_alarms),
+        false_alarms_after_startup: per_run(late),
+        missed: per_run(missed),
+        mean_delay: (detected > 0).then(|| delay_sum / detected as f64),
+    }
+}
+
+/// The curves as a text table: one line per estimator and threshold.
+pub fn text_table(curves: &[Curve]) -> String {
+    let mut out = format!(
+        "{:<18} {:>8} {:>5} {:>13} {:>19} {:>7} {:>14}\n",
+        "estimator", "ρ [W]", "runs", "false alarms", "after start-up", "missed", "mean delay [s]"
+    );
+    for curve in curves {
+        for p in &curve.points {
+            let delay = p
+                .mean_delay
+                .map_or_else(|| "-".to_owned(), |d| format!("{d:.3}"));
+            out.push_str(&format!(
+                "{:<18} {:>8} {:>5} {:>13.2} {:>19.2} {:>7.2} {:>14}{}\n",
+                curve.label(),
+                p.threshold,
+                p.runs,
+                p.false_alarms,
+                p.false_alarms_after_startup,
+                p.missed,
+                delay,
+                if p.diverged > 0 {
+                    format!("  ({} diverged)", p.diverged)
+                } else {
+                    String::new()
+                }
+            ));
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::report::summary::ErrorStats;
+    use crate::sweep::{Condition, GridPoint, Metrics};
+
+    fn outcome(
+        estimator: EstimatorKind,
+        threshold: f64,
+        result: Result<(usize, usize, Option<f64>, usize), ()>,
+    ) -> PointOutcome {
+        let stats = ErrorStats { rms: 0.0, max: 0.0 };
+        PointOutcome {
+            point: GridPoint {
+                condition: Condition {
+                    estimator,
+                    mass_scale: 1.0,
+                    sample_rate_hz: 1000.0,
+                    encoder_counts: None,
+                    noise_std: 0.0,
+                },
+                threshold,
+            },
+            result: result
+                .map(|(false_alarms, missed, mean_delay, detected)| Metrics {
+                    pushes: 4,
+                    detected_pushes: vec!["B".into(); detected],
+                    missed,
+                    false_alarms,
+                    false_alarms_after_startup: false_alarms.saturating_sub(1),
+                    mean_delay,
+                    max_delay: mean_delay,
+                    velocity_error: stats,
+                    velocity_error_after_startup: stats,
+                })
+                .map_err(|()| "diverged".to_owned()),
+        }
+    }
+
+    #[test]
+    fn means_per_run_pooled_delay_and_diverged_runs_left_out() {
+        use EstimatorKind::{FiniteDifference, Observer};
+        let outcomes = [
+            outcome(Observer, 8.0, Ok((1, 2, Some(0.1), 2))),
+            outcome(Observer, 8.0, Ok((3, 1, Some(0.4), 1))),
+            outcome(Observer, 8.0, Err(())),
+            outcome(Observer, 4.0, Ok((5, 0, None, 0))),
+            outcome(FiniteDifference, 8.0, Ok((2, 2, Some(0.2), 2))),
+        ];
+        let curves = curves(&outcomes);
+        assert_eq!(curves.len(), 2);
+        let observer = &curves[0];
+        assert_eq!(observer.estimator, Observer);
+        // Thresholds ascending.
+        assert_eq!(observer.points[0].threshold, 4.0);
+        assert_eq!(observer.points[0].mean_delay, None);
+        let at_8 = observer.points[1];
+        assert_eq!((at_8.runs, at_8.diverged), (2, 1));
+        approx::assert_relative_eq!(at_8.false_alarms, 2.0);
+        approx::assert_relative_eq!(at_8.false_alarms_after_startup, 1.0);
+        approx::assert_relative_eq!(at_8.missed, 1.5);
+        // (0.1·2 + 0.4·1) / 3 pushes.
+        approx::assert_relative_eq!(at_8.mean_delay.unwrap(), 0.2, epsilon = 1e-12);
+        // The finite-difference curve has no point at 4 W: a point of no runs.
+        assert_eq!(curves[1].points[0].runs, 0);
+        assert!(curves[1].points[0].false_alarms.is_nan());
+        let table = text_table(&curves);
+        assert!(table.contains("(1 diverged)"), "{table}");
+    }
+}
