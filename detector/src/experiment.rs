@@ -13,27 +13,19 @@ use crate::kinematics::{ElbowArm, KinematicsError};
 use crate::residual::{EnergyResidual, MomentumResidual};
 use crate::scenario::Scenario;
 use crate::simulation::{ContactPoint, Plant, Row, SimulationError, State, simulate};
-use crate::trajectory::{JointReference, TrajectoryError};
+use crate::trajectory::JointReference;
 use dynamics::{DynamicsModel, Elbow3R, MassScaled};
 
 /// Why a run could not be set up or did not finish.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ExperimentError {
     /// The initial position is out of reach on the chosen branch.
-    #[error("scenario `{scenario}`: `initial.position`: {source}")]
+    #[error("scenario `{scenario}`: `initial.position`: {error}")]
     InitialPosition {
         /// Scenario name.
         scenario: String,
         /// The inverse kinematics' error.
-        source: KinematicsError,
-    },
-    /// The desired path leaves the workspace or passes too close to a singularity.
-    #[error("scenario `{scenario}`: `trajectory`: {source}")]
-    Trajectory {
-        /// Scenario name.
-        scenario: String,
-        /// The trajectory's error.
-        source: TrajectoryError,
+        error: KinematicsError,
     },
     /// A scenario value the blocks reject (a gain, the mass scale, a force).
     #[error("scenario `{scenario}`: {message}")]
@@ -44,14 +36,14 @@ pub enum ExperimentError {
         message: String,
     },
     /// The simulation stopped.
-    #[error("scenario `{scenario}` with the {estimator}: {source}")]
+    #[error("scenario `{scenario}` with the {estimator}: {error}")]
     Simulation {
         /// Scenario name.
         scenario: String,
         /// Estimator used.
         estimator: EstimatorKind,
         /// Why it stopped.
-        source: SimulationError,
+        error: SimulationError,
     },
 }
 
@@ -113,17 +105,13 @@ pub fn run<M: DynamicsModel<3> + Clone>(
     let branch = scenario.initial.branch;
     let q0 = arm
         .inverse(&scenario.initial.position, branch)
-        .map_err(|source| ExperimentError::InitialPosition {
+        .map_err(|error| ExperimentError::InitialPosition {
             scenario: name.clone(),
-            source,
+            error,
         })?;
+    // The loop maps the path to the joint space at every sample and stops with the time of
+    // the first point out of reach or too close to a singularity.
     let reference = JointReference::new(scenario.trajectory.clone(), *arm, branch);
-    reference
-        .validate(1.0 / scenario.sample_rate_hz)
-        .map_err(|source| ExperimentError::Trajectory {
-            scenario: name.clone(),
-            source,
-        })?;
     let forces = scenario
         .forces()
         .map_err(|error| setup(error.to_string()))?;
@@ -164,11 +152,11 @@ pub fn run<M: DynamicsModel<3> + Clone>(
     let timing = scenario.timing();
     let chosen = Estimator::new(estimator, k0).map_err(|error| setup(error.to_string()))?;
     let rows =
-        simulate(&mut plant, &mut cycle(chosen), &forces, desired, &timing).map_err(|source| {
+        simulate(&mut plant, &mut cycle(chosen), &forces, desired, &timing).map_err(|error| {
             ExperimentError::Simulation {
                 scenario: name.clone(),
                 estimator,
-                source,
+                error,
             }
         })?;
     let phases = scenario.phases();

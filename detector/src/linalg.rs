@@ -12,14 +12,19 @@ pub struct NotPositiveDefinite {
 }
 
 /// Solves `a · x = b` for a symmetric positive definite `a` (only its lower triangle is read)
-/// by the Cholesky factorization a = L Lᵀ.
+/// by the factorization a = L D Lᵀ (the square-root-free Cholesky: L unit lower triangular,
+/// D diagonal and positive). The factorization computes one reciprocal per pivot and the
+/// substitutions only multiply, which keeps the chain of dependent divisions short.
 pub fn cholesky_solve<const N: usize>(
     a: &[[f64; N]; N],
     b: &[f64; N],
 ) -> Result<[f64; N], NotPositiveDefinite> {
+    // l[i][k] for k < i holds L; `scaled[i][k]` = L_ik d_k, `inverse_d[k]` = 1/d_k.
     let mut l = [[0.0; N]; N];
+    let mut scaled = [[0.0; N]; N];
+    let mut inverse_d = [0.0; N];
     for j in 0..N {
-        let pivot = a[j][j] - dot_prefix(&l[j], &l[j], j);
+        let pivot = a[j][j] - dot_prefix(&l[j], &scaled[j], j);
         // A NaN pivot is not finite, so it is rejected too.
         if !pivot.is_finite() || pivot <= 0.0 {
             return Err(NotPositiveDefinite {
@@ -27,20 +32,20 @@ pub fn cholesky_solve<const N: usize>(
                 value: pivot,
             });
         }
-        l[j][j] = pivot.sqrt();
+        inverse_d[j] = 1.0 / pivot;
         for i in j + 1..N {
-            let sum = a[i][j] - dot_prefix(&l[i], &l[j], j);
-            l[i][j] = sum / l[j][j];
+            scaled[i][j] = a[i][j] - dot_prefix(&l[i], &scaled[j], j);
+            l[i][j] = scaled[i][j] * inverse_d[j];
         }
     }
-    // Forward substitution L y = b, then back substitution Lᵀ x = y.
+    // L y = b, then Lᵀ x = D⁻¹ y.
     let mut x = *b;
     for i in 0..N {
-        x[i] = (x[i] - dot_prefix(&l[i], &x, i)) / l[i][i];
+        x[i] -= dot_prefix(&l[i], &x, i);
     }
     for i in (0..N).rev() {
         let later: f64 = (i + 1..N).map(|k| l[k][i] * x[k]).sum();
-        x[i] = (x[i] - later) / l[i][i];
+        x[i] = x[i] * inverse_d[i] - later;
     }
     Ok(x)
 }

@@ -74,9 +74,9 @@ impl<const N: usize> VelocityEstimator<N> for ReducedOrderObserver<N> {
             None => [0.0; N],
             Some(z) => {
                 let half = 0.5 * k0 * dt;
+                let inverse = 1.0 / (1.0 + half);
                 std::array::from_fn(|i| {
-                    (z[i] + k0 * y[i] + dt * self.acceleration[i] - half * self.qd_hat[i])
-                        / (1.0 + half)
+                    (z[i] + k0 * y[i] + dt * self.acceleration[i] - half * self.qd_hat[i]) * inverse
                 })
             }
         };

@@ -147,7 +147,7 @@ where
         let state = *plant.state();
         if !all_finite(&state.q) || !all_finite(&state.qd) || norm(&state.qd) > DIVERGENCE_SPEED {
             return Err(diverged(format!(
-                "plant state q = {:?} rad, q̇ = {:?} rad/s (‖q̇‖ limit {DIVERGENCE_SPEED} rad/s)",
+                "plant state q = {:.3?} rad, q̇ = {:.3?} rad/s (‖q̇‖ limit {DIVERGENCE_SPEED} rad/s)",
                 state.q, state.qd
             )));
         }
@@ -168,7 +168,7 @@ where
             || !output.sigma.is_finite()
         {
             return Err(diverged(format!(
-                "detector outputs q̇̂ = {:?}, τ_m = {:?}, r = {:?}, σ = {}",
+                "detector outputs q̇̂ = {:.3?}, τ_m = {:.3?}, r = {:.3?}, σ = {:.3}",
                 output.qd_hat, output.tau_m, output.r, output.sigma
             )));
         }

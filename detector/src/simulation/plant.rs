@@ -77,12 +77,13 @@ impl<P: DynamicsModel<N>, K: ContactPoint<N>, const N: usize> Plant<P, K, N> {
         tau_m: &[f64; N],
         f: &[f64; 3],
     ) -> Result<[f64; N], NotPositiveDefinite> {
-        let M = self.model.mass_matrix(&state.q);
-        let coriolis = mat_vec(&self.model.coriolis_matrix(&state.q, &state.qd), &state.qd);
-        let g = self.model.gravity(&state.q);
+        // One fused evaluation (the kinetic energy it also returns is not needed here).
+        let terms = self.model.mcgt(&state.q, &state.qd);
+        let coriolis = mat_vec(&terms.c, &state.qd);
         let tau_ext = self.contact.joint_torque(&state.q, f);
-        let rhs: [f64; N] = std::array::from_fn(|i| tau_m[i] + tau_ext[i] - coriolis[i] - g[i]);
-        cholesky_solve(&M, &rhs)
+        let rhs: [f64; N] =
+            std::array::from_fn(|i| tau_m[i] + tau_ext[i] - coriolis[i] - terms.g[i]);
+        cholesky_solve(&terms.m, &rhs)
     }
 
     /// Advances the state over [t0, t0 + h] with the constant `tau_m` by one classical RK4
