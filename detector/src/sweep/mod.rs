@@ -250,8 +250,8 @@ fn run_condition(
     };
     let mut outcome = match setup.run(&scenario, condition.estimator) {
         Ok(outcome) => outcome,
-        Err(ExperimentError::Simulation { source, .. }) => {
-            let message = source.to_string();
+        Err(ExperimentError::Simulation { error, .. }) => {
+            let message = error.to_string();
             return Ok(thresholds
                 .iter()
                 .map(|&threshold| PointOutcome {
