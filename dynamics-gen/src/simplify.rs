@@ -330,7 +330,15 @@ pub fn factor_with(p: &NumPoly, prefer: &dyn Fn(Var) -> bool) -> Rc<Factored> {
         let first = p.values().next().map_or(1.0, |c| c.abs());
         if first != 1.0 && p.values().all(|c| c.abs() == first) {
             let unit: NumPoly = p.iter().map(|(m, c)| (m.clone(), c / first)).collect();
-            return Factored::product(Factored::constant(first), factor_with(&unit, prefer));
+            let inner = factor_with(&unit, prefer);
+            let k = Factored::constant(first);
+            // k·(x·q) as (x·k)·q: products of a variable and a constant recur across outputs.
+            return match &*inner {
+                Factored::Mul(x, q) if matches!(**x, Factored::Var(_)) => {
+                    Factored::product(Factored::product(x.clone(), k), q.clone())
+                }
+                _ => Factored::product(k, inner),
+            };
         }
     }
     let mut counts: BTreeMap<Var, usize> = BTreeMap::new();

@@ -102,7 +102,7 @@ simplify! { angle_sum_relative_angle, angle_sum, "c3" => "c2*c23 + s2*s23" }
 simplify! { angle_sum_leaves_other_joints, angle_sum, "s1*qd1" => "s1*qd1" }
 simplify! { horner_takes_out_the_commonest_variable, horner, "c2*qd1 + c2*qd2 + s3" => "(c2*(qd1 + qd2)) + s3" }
 simplify! { horner_prefers_lowest_index_on_ties, horner, "s2*c3 + c2*s3" => "(s2*c3) + (c2*s3)" }
-simplify! { content_takes_out_a_common_coefficient, horner, "1/2*s3*qd2 + 1/2*s3*qd3" => "0.5*(s3*(qd2 + qd3))" }
+simplify! { content_takes_out_a_common_coefficient, horner, "1/2*s3*qd2 + 1/2*s3*qd3" => "(s3*0.5)*(qd2 + qd3)" }
 simplify! { horner_folds_unit_coefficients, horner, "-c2" => "c2*-1" }
 
 #[test]
