@@ -254,7 +254,7 @@ impl Scenario {
     pub fn parse(text: &str, source: &str) -> Result<Scenario, ScenarioError> {
         let scenario: Scenario = toml::from_str(text).map_err(|error| ScenarioError::Parse {
             scenario: source.to_owned(),
-            message: error.to_string().trim_end().to_owned(),
+            message: one_line(text, &error),
         })?;
         scenario.validate(source)?;
         Ok(scenario)
@@ -395,6 +395,25 @@ impl Scenario {
     }
 }
 
+/// A TOML error on one line: "line L, column C (`the line`): message", or the message alone
+/// when the error has no position.
+fn one_line(text: &str, error: &toml::de::Error) -> String {
+    let message = error.message().trim_end().replace('\n', " ");
+    let Some(start) = error.span().map(|span| span.start.min(text.len())) else {
+        return message;
+    };
+    let line_start = text[..start].rfind('\n').map_or(0, |i| i + 1);
+    let line_end = text[start..].find('\n').map_or(text.len(), |i| start + i);
+    let line = text[..start].matches('\n').count() + 1;
+    let column = text[line_start..start].chars().count() + 1;
+    let source_line = text[line_start..line_end].trim();
+    if source_line.is_empty() {
+        format!("line {line}, column {column}: {message}")
+    } else {
+        format!("line {line}, column {column} (`{source_line}`): {message}")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -429,6 +448,16 @@ mod tests {
         assert!(message("end = 2.8", "end = 2.1").contains("`force[0]`"));
         assert!(message("duration = 13.0", "duration = \"long\"").contains("duration"));
         assert!(message("name = \"ideal\"\n", "").contains("name"));
+    }
+
+    #[test]
+    fn parse_errors_are_one_line_with_the_offending_line() {
+        let error = ideal_with("threshold = 8.0", "threshold = 8.0\ndetector = \"psychic\"")
+            .unwrap_err()
+            .to_string();
+        assert_eq!(error.lines().count(), 1, "{error}");
+        assert!(error.contains("(`detector = \"psychic\""), "{error}");
+        assert!(error.contains("line "), "{error}");
     }
 
     #[test]

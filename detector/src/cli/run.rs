@@ -35,7 +35,7 @@ pub struct RunArgs {
     pub detector: Option<String>,
     /// Keep the detector silent for the first SECONDS after t = 0 (removes the start-up alarm)
     /// [default: the scenario's `detection.arming_delay`, else 0].
-    #[arg(long, value_name = "SECONDS")]
+    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
     pub arming_delay: Option<String>,
     /// Subtract from r its value just before each event (a model error's bias) when isolating
     /// joints and estimating the force (sets the scenario's `identification.bias_compensation`).
