@@ -140,3 +140,40 @@ fn sensor_keys_parse_and_bad_values_name_the_key() {
     let error = ideal_with_sensor("[sensor]\nencoder_counts = 4096.5").unwrap_err();
     assert!(error.contains("encoder_counts"), "{error}");
 }
+
+/// White noise of standard deviation s on q reaches the velocity estimate with the gain of
+/// each estimator's transfer from y to q̇̂: finite differences (1 − z⁻¹)/Δt pass √2·s/Δt per
+/// joint; the observer, whose only use of y is k₀(y_k − y_{k−1})/(1 + h) through the pole
+/// a = (1 − h)/(1 + h), h = k₀Δt/2, passes k₀·s/√(1 + h) (its power gain is
+/// (k₀/(1 + h))² · 2/(1 + a)). At rest (phase A, after the start-up) that noise is all of
+/// ‖q̇ − q̇̂‖, so its RMS over the three joints is √3 times the per-joint figure. The README's
+/// sensor study explains the finite differences' false alarms with these gains.
+#[test]
+fn noise_reaches_the_estimate_with_each_estimators_gain() {
+    let s = 1e-4;
+    let noisy = SensorSection {
+        noise_std: s,
+        seed: 21,
+        ..SensorSection::EXACT
+    };
+    let scenario = ideal(1.0, noisy);
+    let dt = 1.0 / scenario.sample_rate_hz;
+    let rms_at_rest = |outcome: &RunOutcome<3>| {
+        let errors: Vec<f64> = outcome
+            .rows
+            .iter()
+            .filter(|row| row.t >= detector::report::STARTUP_END)
+            .map(common::velocity_error)
+            .collect();
+        (errors.iter().map(|e| e * e).sum::<f64>() / errors.len() as f64).sqrt()
+    };
+    let fd = common::setup().run(&scenario, FiniteDifference).unwrap();
+    let predicted = 3f64.sqrt() * 2f64.sqrt() * s / dt;
+    // 750 samples × 3 joints: the RMS is known to ~1.5 %; the plant, moved by the noisy
+    // torque, correlates a little with the error.
+    approx::assert_relative_eq!(rms_at_rest(&fd), predicted, max_relative = 0.08);
+    let observer = common::setup().run(&scenario, Observer).unwrap();
+    let h = 0.5 * observer.k0 * dt;
+    let predicted = 3f64.sqrt() * observer.k0 * s / (1.0 + h).sqrt();
+    approx::assert_relative_eq!(rms_at_rest(&observer), predicted, max_relative = 0.08);
+}

@@ -29,7 +29,7 @@ Writes DIR/sweep.csv (one row per grid point: the grid values, then pushes, dete
 missed, false alarms, mean and max detection delay, velocity-estimation error; a diverged \
 run is a row with status `diverged: ...`) and DIR/tradeoff.svg (missed pushes against false \
 alarms, and mean detection delay against ρ, one curve per estimator, averaged over the other \
-dimensions), and prints those curves. Nothing is written if the sweep fails.")]
+dimensions), and prints those curves (or, with `--print points`, every grid point). Nothing is written if the sweep fails.")]
 pub struct SweepArgs {
     /// Base scenario: a built-in name (`ideal`, `uncertain`, `compliant`) or the path of a
     /// scenario file; every grid point is this scenario with the grid's values.
@@ -85,6 +85,10 @@ pub struct SweepArgs {
     /// Output folder.
     #[arg(long, value_name = "DIR", default_value = "out/sweep")]
     pub out: PathBuf,
+    /// What to print: the trade-off `curves` (means per estimator and threshold) or every
+    /// grid `points` (one line each, as in sweep.csv).
+    #[arg(long, value_name = "WHAT", default_value = "curves", value_parser = ["curves", "points"])]
+    pub print: String,
 }
 
 /// The `--detectors` values: only the energy detector exists so far.
@@ -176,7 +180,11 @@ pub fn run(args: SweepArgs) -> anyhow::Result<()> {
     };
     super::run::print_stdout(&format!(
         "{}\n{} grid points from {simulations} simulations in {:.2} s on {} threads{note}\nwrote {} and {}\n",
-        tradeoff::text_table(&curves),
+        if args.print == "points" {
+            table::text_table(&outcomes)
+        } else {
+            tradeoff::text_table(&curves)
+        },
         grid.len(),
         elapsed.as_secs_f64(),
         rayon::current_num_threads(),

@@ -74,3 +74,67 @@ pub fn to_csv(scenario: &str, seed: u64, outcomes: &[PointOutcome]) -> Result<St
         csv::Error::from(std::io::Error::new(std::io::ErrorKind::InvalidData, error))
     })
 }
+
+/// The outcomes as a text table, one line per grid point: the grid values, the pushes
+/// detected, the false alarms (all, and after the start-up), the mean delay and the
+/// velocity-estimation error after the start-up.
+pub fn text_table(outcomes: &[PointOutcome]) -> String {
+    let mut out = format!(
+        "{:<18} {:>6} {:>5} {:>7} {:>9} {:>8}  {:<22} {:>6} {:>7} {:>9} {:>10} {:>10}\n",
+        "estimator",
+        "ρ [W]",
+        "mass",
+        "f [Hz]",
+        "counts",
+        "noise",
+        "detected",
+        "alarms",
+        "late",
+        "delay [s]",
+        "ε rms",
+        "ε max"
+    );
+    for outcome in outcomes {
+        let point = &outcome.point;
+        let condition = &point.condition;
+        let counts = condition
+            .encoder_counts
+            .map_or_else(|| "exact".to_owned(), |c| c.to_string());
+        out.push_str(&format!(
+            "{:<18} {:>6} {:>5} {:>7} {:>9} {:>8}  ",
+            condition.estimator.name(),
+            point.threshold,
+            condition.mass_scale,
+            condition.sample_rate_hz,
+            counts,
+            if condition.noise_std == 0.0 {
+                "0".to_owned()
+            } else {
+                format!("{:e}", condition.noise_std)
+            },
+        ));
+        match &outcome.result {
+            Ok(m) => {
+                let delay = m
+                    .mean_delay
+                    .map_or_else(|| "-".to_owned(), |d| format!("{d:.3}"));
+                out.push_str(&format!(
+                    "{:<22} {:>6} {:>7} {:>9} {:>10.4} {:>10.4}\n",
+                    format!(
+                        "{}/{} {}",
+                        m.detected_pushes.len(),
+                        m.pushes,
+                        m.detected_pushes.join(",")
+                    ),
+                    m.false_alarms,
+                    m.false_alarms_after_startup,
+                    delay,
+                    m.velocity_error_after_startup.rms,
+                    m.velocity_error_after_startup.max,
+                ));
+            }
+            Err(message) => out.push_str(&format!("diverged: {message}\n")),
+        }
+    }
+    out
+}
