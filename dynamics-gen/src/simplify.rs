@@ -167,9 +167,40 @@ impl Simplifier {
         poly.substitute(&|v| system.substitutions.get(&v).cloned(), &self.symbols)
     }
 
+    /// The factored form of `poly` with the fewest operations: over all coordinate systems for
+    /// the whole polynomial, or, when it depends on velocities, with each velocity monomial's
+    /// coefficient in its own best coordinates (rule `split_velocities`; the whole polynomial
+    /// wins ties).
+    pub fn best(&self, poly: &Poly) -> Rc<Factored> {
+        let whole = self.best_whole(poly);
+        let mut parts: BTreeMap<Monomial, Poly> = BTreeMap::new();
+        for (m, c) in poly.terms() {
+            let (velocity, rest): (Vec<_>, Vec<_>) =
+                m.0.iter()
+                    .partition(|&&(v, _)| matches!(self.symbols.kind(v), VarKind::Velocity(_)));
+            parts
+                .entry(Monomial(velocity))
+                .or_default()
+                .add_term(Monomial(rest), c.clone());
+        }
+        if parts.len() < 2 {
+            return whole;
+        }
+        let coefficients = parts
+            .iter()
+            .map(|(m, c)| (m.clone(), self.best_whole(c)))
+            .collect();
+        let split = factor_over_velocities(coefficients);
+        if split.cost() < whole.cost() {
+            split
+        } else {
+            whole
+        }
+    }
+
     /// The factored form of `poly` with the fewest operations over all coordinate systems
     /// (the first system wins ties).
-    pub fn best(&self, poly: &Poly) -> Rc<Factored> {
+    fn best_whole(&self, poly: &Poly) -> Rc<Factored> {
         let mut best: Option<(usize, Rc<Factored>)> = None;
         for form in self.forms(poly) {
             let symbols = &self.symbols;
@@ -183,6 +214,42 @@ impl Simplifier {
         best.map(|(_, f)| f)
             .unwrap_or_else(|| Rc::new(Factored::Const(0.0)))
     }
+}
+
+/// The Horner form over velocity monomials whose coefficients are already factored trees.
+fn factor_over_velocities(parts: BTreeMap<Monomial, Rc<Factored>>) -> Rc<Factored> {
+    let mut counts: BTreeMap<Var, usize> = BTreeMap::new();
+    for m in parts.keys() {
+        for &(v, _) in &m.0 {
+            *counts.entry(v).or_default() += 1;
+        }
+    }
+    let Some((&x, _)) = counts
+        .iter()
+        .max_by(|(va, ca), (vb, cb)| ca.cmp(cb).then(vb.cmp(va)))
+    else {
+        return parts
+            .into_values()
+            .fold(Factored::constant(0.0), Factored::sum);
+    };
+    let mut with_x = BTreeMap::new();
+    let mut rest = BTreeMap::new();
+    for (m, c) in parts {
+        if m.exponent(x) > 0 {
+            with_x.insert(m.with_exponent_changed(x, -1), c);
+        } else {
+            rest.insert(m, c);
+        }
+    }
+    let rest = if rest.is_empty() {
+        Factored::constant(0.0)
+    } else {
+        factor_over_velocities(rest)
+    };
+    Factored::sum(
+        Factored::product(Factored::var(x), factor_over_velocities(with_x)),
+        rest,
+    )
 }
 
 /// The polynomial with `f64` coefficients: the exact coefficient rounded once, times the

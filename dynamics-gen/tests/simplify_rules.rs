@@ -58,7 +58,20 @@ fn horner(f: &Fixture, p: &Poly) -> String {
     factor(&numeric(p, f.symbols())).display(f.symbols())
 }
 
+/// `split_velocities` (with everything before it): the cheapest factored form the simplifier
+/// finds, each velocity term's coefficient in its own coordinates.
+fn best(f: &Fixture, p: &Poly) -> String {
+    f.simplifier.best(p).display(f.symbols())
+}
+
 macro_rules! simplify {
+    ($name:ident, best, $input:expr => $expected:expr) => {
+        #[test]
+        fn $name() {
+            let f = Fixture::new();
+            assert_eq!(best(&f, &f.parse($input)), $expected);
+        }
+    };
     ($name:ident, horner, $input:expr => $expected:expr) => {
         #[test]
         fn $name() {
@@ -103,6 +116,7 @@ simplify! { angle_sum_leaves_other_joints, angle_sum, "s1*qd1" => "s1*qd1" }
 simplify! { horner_takes_out_the_commonest_variable, horner, "c2*qd1 + c2*qd2 + s3" => "(c2*(qd1 + qd2)) + s3" }
 simplify! { horner_prefers_lowest_index_on_ties, horner, "s2*c3 + c2*s3" => "(s2*c3) + (c2*s3)" }
 simplify! { content_takes_out_a_common_coefficient, horner, "1/2*s3*qd2 + 1/2*s3*qd3" => "(s3*0.5)*(qd2 + qd3)" }
+simplify! { split_velocities_per_term_coordinates, best, "c2*c3*qd1^2 - s2*s3*qd1^2 + c3*qd2^2" => "(qd1*(qd1*c23)) + (qd2*(qd2*c3))" }
 simplify! { horner_folds_unit_coefficients, horner, "-c2" => "c2*-1" }
 
 #[test]
