@@ -6,6 +6,7 @@
 //! Every key is required unless documented as optional, unknown keys are errors, and values
 //! are checked: an error names the scenario and the key.
 
+use crate::collision::{DetectorKind, MomentumCalibration};
 use crate::detection::Phase;
 use crate::kinematics::Branch;
 use crate::sensor::SensorSection;
@@ -31,6 +32,20 @@ fn default_sample_rate_hz() -> f64 {
 
 fn default_plant_substeps() -> u32 {
     DEFAULT_PLANT_SUBSTEPS
+}
+
+/// Calibrated momentum thresholds are this factor over the largest force-free |rᵢ|.
+pub const DEFAULT_MOMENTUM_MARGIN: f64 = 2.0;
+/// The smallest calibrated momentum threshold [N·m]: below it r at 1 kHz is numerical
+/// residue (its discretization error), not a property of the task.
+pub const DEFAULT_MOMENTUM_FLOOR: f64 = 0.1;
+
+fn default_momentum_margin() -> f64 {
+    DEFAULT_MOMENTUM_MARGIN
+}
+
+fn default_momentum_floor() -> f64 {
+    DEFAULT_MOMENTUM_FLOOR
 }
 
 /// A scenario that could not be read or is not valid.
@@ -111,12 +126,54 @@ pub struct ObserverSection {
     pub k0: Option<f64>,
 }
 
-/// `[detection]`: eq. 25.
+/// `[detection]`: eq. 25 and the detectors beyond it ([`crate::collision`]).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DetectionSection {
-    /// Threshold ρ [W].
+    /// Threshold ρ [W] of the energy residual.
     pub threshold: f64,
+    /// Optional: the detector, `energy` (default, eq. 25), `momentum` or `combined`.
+    #[serde(default)]
+    pub detector: DetectorKind,
+    /// Optional: thresholds ρᵢ [N·m] of the momentum residual, joint by joint. When absent
+    /// they are calibrated on a force-free run of the scenario ([`DetectionSection::calibration`]).
+    #[serde(default)]
+    pub momentum_thresholds: Option<[f64; 3]>,
+    /// Optional: calibrated ρᵢ = margin × the largest force-free |rᵢ|, default
+    /// [`DEFAULT_MOMENTUM_MARGIN`].
+    #[serde(default = "default_momentum_margin")]
+    pub momentum_margin: f64,
+    /// Optional: the smallest calibrated ρᵢ [N·m], default [`DEFAULT_MOMENTUM_FLOOR`].
+    #[serde(default = "default_momentum_floor")]
+    pub momentum_floor: f64,
+    /// Optional: the detector stays silent for this long after t = 0 [s], default 0 (the
+    /// paper: armed from the start, so the start-up transient is reported).
+    #[serde(default)]
+    pub arming_delay: f64,
+}
+
+impl DetectionSection {
+    /// How missing momentum thresholds are calibrated: the margin and floor of this section,
+    /// searched from the later of the start-up's end ([`crate::report::STARTUP_END`]) and the
+    /// arming delay.
+    pub fn calibration(&self) -> MomentumCalibration {
+        MomentumCalibration {
+            margin: self.momentum_margin,
+            floor: self.momentum_floor,
+            from: crate::report::STARTUP_END.max(self.arming_delay),
+        }
+    }
+}
+
+/// `[identification]`: isolation and identification of the contact force
+/// ([`crate::identification`]).
+#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IdentificationSection {
+    /// Optional: subtract from r its value just before each event (its bias from a model
+    /// error) before isolating the joints and estimating the force; default false.
+    #[serde(default)]
+    pub bias_compensation: bool,
 }
 
 /// `[initial]`: the state at t = 0.
@@ -157,8 +214,11 @@ pub struct Scenario {
     pub residual: ResidualSection,
     /// Observer bounds.
     pub observer: ObserverSection,
-    /// Detection threshold.
+    /// Detection threshold and detector.
     pub detection: DetectionSection,
+    /// Optional: isolation and identification.
+    #[serde(default)]
+    pub identification: IdentificationSection,
     /// Initial state.
     pub initial: InitialSection,
     /// Desired end-effector path with phase labels.
@@ -194,7 +254,7 @@ impl Scenario {
     pub fn parse(text: &str, source: &str) -> Result<Scenario, ScenarioError> {
         let scenario: Scenario = toml::from_str(text).map_err(|error| ScenarioError::Parse {
             scenario: source.to_owned(),
-            message: error.to_string().trim_end().to_owned(),
+            message: one_line(text, &error),
         })?;
         scenario.validate(source)?;
         Ok(scenario)
@@ -255,6 +315,21 @@ impl Scenario {
             positive("observer.k0", k0)?;
         }
         positive("detection.threshold", self.detection.threshold)?;
+        if let Some(thresholds) = &self.detection.momentum_thresholds {
+            for (i, &rho) in thresholds.iter().enumerate() {
+                positive(&format!("detection.momentum_thresholds[{i}]"), rho)?;
+            }
+        }
+        positive("detection.momentum_margin", self.detection.momentum_margin)?;
+        positive("detection.momentum_floor", self.detection.momentum_floor)?;
+        let arming = self.detection.arming_delay;
+        if !(arming.is_finite() && arming >= 0.0) {
+            return Err(invalid(
+                "detection.arming_delay".into(),
+                arming.to_string(),
+                "must be a finite number ≥ 0",
+            ));
+        }
         each("initial.position", &self.initial.position, false)?;
         each("initial.velocity", &self.initial.velocity, false)?;
         for (_, _, segment) in self.trajectory.segments() {
@@ -320,6 +395,25 @@ impl Scenario {
     }
 }
 
+/// A TOML error on one line: "line L, column C (`the line`): message", or the message alone
+/// when the error has no position.
+fn one_line(text: &str, error: &toml::de::Error) -> String {
+    let message = error.message().trim_end().replace('\n', " ");
+    let Some(start) = error.span().map(|span| span.start.min(text.len())) else {
+        return message;
+    };
+    let line_start = text[..start].rfind('\n').map_or(0, |i| i + 1);
+    let line_end = text[start..].find('\n').map_or(text.len(), |i| start + i);
+    let line = text[..start].matches('\n').count() + 1;
+    let column = text[line_start..start].chars().count() + 1;
+    let source_line = text[line_start..line_end].trim();
+    if source_line.is_empty() {
+        format!("line {line}, column {column}: {message}")
+    } else {
+        format!("line {line}, column {column} (`{source_line}`): {message}")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -354,6 +448,16 @@ mod tests {
         assert!(message("end = 2.8", "end = 2.1").contains("`force[0]`"));
         assert!(message("duration = 13.0", "duration = \"long\"").contains("duration"));
         assert!(message("name = \"ideal\"\n", "").contains("name"));
+    }
+
+    #[test]
+    fn parse_errors_are_one_line_with_the_offending_line() {
+        let error = ideal_with("threshold = 8.0", "threshold = 8.0\ndetector = \"psychic\"")
+            .unwrap_err()
+            .to_string();
+        assert_eq!(error.lines().count(), 1, "{error}");
+        assert!(error.contains("(`detector = \"psychic\""), "{error}");
+        assert!(error.contains("line "), "{error}");
     }
 
     #[test]
