@@ -132,6 +132,21 @@ impl fmt::Display for DetectorKind {
     }
 }
 
+impl DetectorKind {
+    /// The gain [1/s] of the slowest residual filter the detector reads: k_σ [1/s] for
+    /// `energy`, the smallest of the diagonal `k_r` [1/s] for `momentum`, the smaller of both
+    /// for `combined`. An event is explained by a force up to five of its time constants
+    /// after the force ends ([`crate::detection::detect`]).
+    pub fn grace_gain<const N: usize>(self, k_sigma: f64, k_r: &[f64; N]) -> f64 {
+        let k_r_min = k_r.iter().copied().fold(f64::INFINITY, f64::min);
+        match self {
+            DetectorKind::Energy => k_sigma,
+            DetectorKind::Momentum => k_r_min,
+            DetectorKind::Combined => k_r_min.min(k_sigma),
+        }
+    }
+}
+
 /// A detector name that is not one of [`DetectorKind::ALL`].
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("unknown detector `{0}` (expected energy, momentum or combined)")]

@@ -86,9 +86,10 @@ pub struct RunOutcome<const N: usize> {
     pub threshold: f64,
     /// Collision detector.
     pub detector: DetectorKind,
-    /// Momentum thresholds ρᵢ [N·m] (of the momentum and combined detectors, and of
-    /// isolation for every detector).
-    pub momentum_thresholds: [f64; N],
+    /// Momentum thresholds ρᵢ [N·m] of the momentum and combined detectors and of isolation:
+    /// the scenario's, or calibrated when the detector reads them, else `None` (an energy run
+    /// is one simulation, as in the paper, and its events are not isolated).
+    pub momentum_thresholds: Option<[f64; N]>,
     /// How they were calibrated, `None` when the scenario gives them.
     pub momentum_calibration: Option<MomentumCalibration>,
     /// Time after t = 0 during which the detector is silent [s].
@@ -99,6 +100,8 @@ pub struct RunOutcome<const N: usize> {
     pub mass_scale: f64,
     /// Energy residual gain k_σ [1/s].
     pub k_sigma: f64,
+    /// Momentum residual gains, the diagonal of K_r [1/s].
+    pub k_r: [f64; N],
     /// Observer gain k₀ [1/s].
     pub k0: f64,
     /// The joint encoders the digital loop read.
@@ -202,8 +205,10 @@ pub fn run<M: DynamicsModel<3> + Clone>(
         })
     };
     let paper_detector = Detector::Energy(EnergyThreshold { threshold });
+    let needs_thresholds = detection.detector.uses_momentum();
     let (momentum_thresholds, momentum_calibration) = match detection.momentum_thresholds {
-        Some(thresholds) => (thresholds, None),
+        Some(thresholds) => (Some(thresholds), None),
+        None if !needs_thresholds => (None, None),
         None => {
             let calibration = detection.calibration();
             let no_forces = ForceSchedule::new(Vec::new()).map_err(|e| setup(e.to_string()))?;
@@ -213,37 +218,34 @@ pub fn run<M: DynamicsModel<3> + Clone>(
             };
             let force_free = simulate_with(&no_forces, &other_noise, paper_detector)?;
             let samples = force_free.iter().map(|row| (row.t, &row.r));
-            (calibration.thresholds(samples), Some(calibration))
+            (Some(calibration.thresholds(samples)), Some(calibration))
         }
     };
-    let detector = Detector::new(detection.detector, threshold, momentum_thresholds)
-        .map_err(|error| setup(format!("`detection`: {error}")))?;
+    let detector = match momentum_thresholds {
+        Some(thresholds) => Detector::new(detection.detector, threshold, thresholds)
+            .map_err(|error| setup(format!("`detection`: {error}")))?,
+        None => paper_detector,
+    };
     let rows = simulate_with(&forces, &scenario.sensor, detector)?;
     let phases = scenario.phases();
-    // An event is explained by a force up to five time constants of the slowest residual
-    // filter the detector reads.
-    let k_r_min = scenario
-        .residual
-        .k_r
-        .iter()
-        .copied()
-        .fold(f64::INFINITY, f64::min);
-    let grace_gain = match detection.detector {
-        DetectorKind::Energy => scenario.residual.k_sigma,
-        DetectorKind::Momentum => k_r_min,
-        DetectorKind::Combined => k_r_min.min(scenario.residual.k_sigma),
-    };
+    let grace_gain = detection
+        .detector
+        .grace_gain(scenario.residual.k_sigma, &scenario.residual.k_r);
     let detections = detect(&rows, forces.forces(), &phases, grace_gain);
+    // Bias compensation latches r five time constants of its filter before an event: a step
+    // contact that takes r above its threshold at all does so within them.
+    let baseline_lookback =
+        5.0 / DetectorKind::Momentum.grace_gain(scenario.residual.k_sigma, &scenario.residual.k_r);
     let identification = identify(
         &rows,
         &detections,
         forces.forces(),
         arm,
-        &MomentumThresholds {
-            thresholds: momentum_thresholds,
-        },
+        momentum_thresholds
+            .map(|thresholds| MomentumThresholds { thresholds })
+            .as_ref(),
         scenario.identification.bias_compensation,
-        5.0 / k_r_min,
+        baseline_lookback,
     );
     Ok(RunOutcome {
         scenario: name.clone(),
@@ -257,6 +259,7 @@ pub fn run<M: DynamicsModel<3> + Clone>(
         sample_rate_hz: scenario.sample_rate_hz,
         mass_scale: scenario.plant.mass_scale,
         k_sigma: scenario.residual.k_sigma,
+        k_r: scenario.residual.k_r,
         k0,
         sensor: scenario.sensor,
         phases,

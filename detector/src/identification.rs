@@ -56,8 +56,9 @@ pub fn force_estimate(arm: &ElbowArm, q: &[f64; 3], tau: &[f64; 3]) -> [f64; 3] 
 /// What isolation and identification found for one event.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct EventIdentification {
-    /// Joints (numbered from 1) with |rᵢ − r₀ᵢ| ≥ ρᵢ at some sample of the event.
-    pub joints: Vec<usize>,
+    /// Joints (numbered from 1) with |rᵢ − r₀ᵢ| ≥ ρᵢ at some sample of the event; `None`
+    /// without momentum thresholds.
+    pub joints: Option<Vec<usize>>,
     /// f̂ [N], base frame, at the event's sample of largest ‖r − r₀‖.
     pub force: [f64; 3],
     /// The baseline r₀ [N·m] subtracted (zero without bias compensation).
@@ -134,14 +135,14 @@ fn force_error(rows: &[Row<3>], estimates: &[[f64; 3]], force: &AppliedForce) ->
 
 /// Isolates and identifies every event of a run and scores the identification of every push:
 /// `rows` of the run, its `detections` against the applied `forces`, the arm's kinematics,
-/// the momentum `thresholds` that decide isolation, whether events are bias-compensated, and
+/// the momentum `thresholds` that decide isolation (none: no isolation), whether events are bias-compensated, and
 /// the `lookback` [s] of the baseline before an event's first sample.
 pub fn identify(
     rows: &[Row<3>],
     detections: &Detections,
     forces: &[AppliedForce],
     arm: &ElbowArm,
-    thresholds: &MomentumThresholds<3>,
+    thresholds: Option<&MomentumThresholds<3>>,
     bias_compensation: bool,
     lookback: f64,
 ) -> Identification {
@@ -170,15 +171,17 @@ pub fn identify(
             let mut peak = (first, f64::NEG_INFINITY);
             for (k, row) in rows.iter().enumerate().take(last + 1).skip(first) {
                 let r = minus(&row.r, &r0);
-                for (carries, over) in carrying.iter_mut().zip(thresholds.joints_over(&r)) {
-                    *carries |= over;
+                if let Some(thresholds) = thresholds {
+                    for (carries, over) in carrying.iter_mut().zip(thresholds.joints_over(&r)) {
+                        *carries |= over;
+                    }
                 }
                 if norm(&r) > peak.1 {
                     peak = (k, norm(&r));
                 }
             }
             EventIdentification {
-                joints: (1..=3).filter(|&i| carrying[i - 1]).collect(),
+                joints: thresholds.map(|_| (1..=3).filter(|&i| carrying[i - 1]).collect()),
                 force: estimate(peak.0, &r0),
                 baseline: r0,
             }

@@ -241,7 +241,7 @@ fn isolation_names_the_joints_a_force_loads() {
         );
         assert!((0.5..0.51).contains(&events[0].start), "{events:?}");
         let identified = &outcome.identification.events[0];
-        assert_eq!(identified.joints, [loaded], "force {force:?}");
+        assert_eq!(identified.joints, Some(vec![loaded]), "force {force:?}");
         let error = outcome.identification.pushes[0].force_error.unwrap();
         assert!(error < 0.02, "joint {loaded}: force error {error}");
     }

@@ -71,6 +71,21 @@ fn a_combined_run_writes_the_identification() {
     }
     for event in summary["events"].as_array().unwrap() {
         assert!(!event["joints"].as_array().unwrap().is_empty(), "{event}");
+    }
+    let energy = detector(&[
+        "run",
+        "ideal",
+        "--out",
+        dir.join("energy").to_str().unwrap(),
+    ]);
+    assert!(energy.status.success(), "{}", stderr(&energy));
+    let summary: serde_json::Value = serde_json::from_slice(&energy.stdout).unwrap();
+    assert!(
+        summary["momentum_thresholds"].is_null(),
+        "an energy run is not calibrated"
+    );
+    for event in summary["events"].as_array().unwrap() {
+        assert!(event["joints"].is_null(), "{event}");
         assert_eq!(event["force"].as_array().unwrap().len(), 3);
     }
     let force = std::fs::read_to_string(out.join("force.svg")).unwrap();

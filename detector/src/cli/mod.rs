@@ -1,5 +1,6 @@
 //! Command-line parsing and the subcommands.
 
+mod compare;
 mod eval;
 mod paper;
 mod run;
@@ -24,6 +25,9 @@ enum Command {
     Run(run::RunArgs),
     /// Run every experiment of the paper and write a report comparing with its results.
     Paper(paper::PaperArgs),
+    /// Run the energy, momentum and combined detectors side by side on the built-in scenarios
+    /// and print the detection and force-identification tables.
+    Compare(compare::CompareArgs),
     /// Run a grid of thresholds × estimators × sensors × mass errors in parallel and write
     /// the trade-off between false alarms, missed pushes and detection delay.
     Sweep(sweep::SweepArgs),
@@ -36,5 +40,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Run(args) => run::run(args),
         Command::Paper(args) => paper::run(args),
         Command::Sweep(args) => sweep::run(args),
+        Command::Compare(args) => compare::run(args),
     }
 }

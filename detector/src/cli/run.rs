@@ -13,8 +13,9 @@ use std::path::PathBuf;
 #[command(
     after_help = "Writes DIR/timeseries.csv (one row per sample), DIR/summary.json (pushes, \
 events, false alarms, velocity error, isolated joints and force errors; also printed on stdout), \
-DIR/velocity_error.svg (the paper's Fig. 3), DIR/detection.svg (Figs. 4/5/8) and DIR/force.svg (the \
-estimated end-effector force against the applied one). Nothing is written if the run fails.
+DIR/velocity_error.svg (the paper's Fig. 3), DIR/detection.svg (Figs. 4/5/8), DIR/force.svg (the \
+estimated end-effector force against the applied one) and, for the momentum and combined detectors, \
+DIR/momentum.svg (r against ±ρ_i). Nothing is written if the run fails.
 
 The momentum thresholds are the scenario's `detection.momentum_thresholds`, or else calibrated on a \
 run of the same scenario without its forces: margin × the largest |r_i| after the start-up \

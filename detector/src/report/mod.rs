@@ -2,6 +2,7 @@
 //! `detector paper` a `report.md` comparing the project's detection table with the paper's.
 //! Everything is computed in memory first and written all-or-nothing ([`StagedFiles`]).
 
+pub mod compare;
 pub mod markdown;
 pub mod paper;
 pub mod plot;
@@ -50,8 +51,9 @@ pub fn stage(files: &mut StagedFiles, path: &Path, contents: &[u8]) -> Result<()
 }
 
 /// Stages a run's outputs in `dir`: `timeseries.csv`, `summary.json`, `velocity_error.svg`
-/// (Fig. 3 for this run), `detection.svg` (Figs. 4/5/8) and `force.svg` (the estimated
-/// end-effector force against the applied one). Returns the summary.
+/// (Fig. 3 for this run), `detection.svg` (Figs. 4/5/8), `force.svg` (the estimated
+/// end-effector force against the applied one) and, when the run has momentum thresholds,
+/// `momentum.svg` (r against ±ρᵢ). Returns the summary.
 pub fn stage_run<const N: usize>(
     files: &mut StagedFiles,
     dir: &Path,
@@ -99,5 +101,16 @@ pub fn stage_run<const N: usize>(
         STARTUP_END,
     )?;
     stage(files, &dir.join("force.svg"), force.as_bytes())?;
+    if let Some(thresholds) = &outcome.momentum_thresholds {
+        let momentum = plot::momentum_residual_svg(
+            &title,
+            &outcome.rows,
+            &outcome.phases,
+            &outcome.detections.events,
+            thresholds,
+            STARTUP_END,
+        )?;
+        stage(files, &dir.join("momentum.svg"), momentum.as_bytes())?;
+    }
     Ok(summary)
 }

@@ -393,6 +393,55 @@ pub fn detection_svg<const N: usize>(
     render("detection", &panels, &t_range, phases)
 }
 
+/// The momentum residual rᵢ [N·m] of each joint with its thresholds ±ρᵢ, one panel per joint,
+/// and a star at each event's start (green: correct, black: incorrect), the figure of the
+/// momentum and combined detectors. The y ranges are set by r after the start-up
+/// (t ≥ `settle` [s]) and by ±2ρᵢ; a larger start-up peak is clipped and noted in the title.
+pub fn momentum_residual_svg<const N: usize>(
+    title: &str,
+    rows: &[Row<N>],
+    phases: &[Phase],
+    events: &[Event],
+    thresholds: &[f64; N],
+    settle: f64,
+) -> Result<String, PlotError> {
+    let t_range = time_range(rows);
+    let panels = (0..N)
+        .map(|i| {
+            let rho = thresholds[i];
+            let settled = rows.iter().filter(|r| r.t >= settle).map(|r| r.r[i]);
+            let y_range = span(settled.chain([2.0 * rho, -2.0 * rho]));
+            let r_at = |t: f64| rows.iter().find(|r| r.t >= t).map_or(0.0, |r| r.r[i]);
+            let heading = format!("joint {}, ±ρ{} = ±{rho:.3} N·m", i + 1, i + 1);
+            Panel {
+                title: match i {
+                    0 => format!("{title}: momentum residual, {heading}"),
+                    1 => format!("{heading}; detections: green correct, black incorrect"),
+                    _ => heading,
+                },
+                y_label: format!("r{} [N·m]", i + 1),
+                curves: vec![Curve {
+                    label: format!("r{}", i + 1),
+                    color: AXIS_COLORS[i % AXIS_COLORS.len()],
+                    points: thin(rows.iter().map(|r| (r.t, r.r[i])), &t_range),
+                }],
+                horizontal: vec![rho, -rho],
+                stars: events
+                    .iter()
+                    .map(|e| Star {
+                        t: e.start,
+                        value: r_at(e.start),
+                        correct: e.correct,
+                    })
+                    .collect(),
+                clipped: clip_note(rows.iter().map(|r| r.r[i]), &y_range, "N·m"),
+                y_range,
+            }
+        })
+        .collect::<Vec<_>>();
+    render("momentum", &panels, &t_range, phases)
+}
+
 /// The estimated end-effector force f̂ = (Jᵀ)⁺ r against the applied f_ext [N], one panel per
 /// base axis, with the bias-compensated f̂ too when `compensated` is given. The y ranges are
 /// set by the values after the start-up (t ≥ `settle` [s]); the start-up peak of f̂, larger,

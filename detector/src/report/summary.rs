@@ -54,8 +54,9 @@ pub struct Summary {
     pub model: String,
     /// Threshold ρ [W].
     pub threshold: f64,
-    /// Momentum thresholds ρᵢ [N·m] (momentum and combined detectors, and isolation).
-    pub momentum_thresholds: Vec<f64>,
+    /// Momentum thresholds ρᵢ [N·m] (momentum and combined detectors, and isolation); null
+    /// for an energy run whose scenario gives none.
+    pub momentum_thresholds: Option<Vec<f64>>,
     /// How they were calibrated on a force-free run; absent when the scenario gives them.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub momentum_calibration: Option<MomentumCalibration>,
@@ -123,7 +124,7 @@ impl Summary {
             detector: outcome.detector.name().into(),
             model: outcome.model.clone(),
             threshold: outcome.threshold,
-            momentum_thresholds: outcome.momentum_thresholds.to_vec(),
+            momentum_thresholds: outcome.momentum_thresholds.map(|t| t.to_vec()),
             momentum_calibration: outcome.momentum_calibration,
             arming_delay: outcome.arming_delay,
             bias_compensation: outcome.identification.bias_compensation,

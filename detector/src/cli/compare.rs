@@ -1,0 +1,134 @@
+//! `detector compare`: every collision detector side by side on the built-in scenarios, and
+//! the combined-detection tables of the README's "Beyond the paper".
+
+use anyhow::Context as _;
+use detector::experiment::{ModelChoice, RunOutcome, Setup};
+use detector::report::compare::{Case, CaseResult, cases, detection_table, identification_table};
+use detector::report::{STARTUP_END, StagedFiles, Summary, plot, stage};
+use detector::scenario::Scenario;
+use std::path::{Path, PathBuf};
+
+/// Arguments of `detector compare`.
+#[derive(Debug, clap::Args)]
+#[command(
+    after_help = "Runs the energy (|σ| ≥ ρ, eq. 25), momentum (|r_i| ≥ ρ_i) and combined \
+detectors on ideal and uncertain with the observer and finite differences, and on compliant with \
+the observer, each once armed from t = 0 and once after the arming delay, with bias compensation \
+on. Writes DIR/CASE/{summary.json, detection.svg, force.svg, momentum.svg} of each run armed from t = 0 (CASE = \
+SCENARIO-ESTIMATOR-DETECTOR), DIR/compare.md with the detection and identification tables, and \
+prints the tables. The momentum thresholds are calibrated by the program on a force-free run of \
+each scenario (see `detector run --help`). Nothing is written if a run fails."
+)]
+pub struct CompareArgs {
+    /// Output folder.
+    #[arg(long, value_name = "DIR", default_value = "out/compare")]
+    pub out: PathBuf,
+    /// Arming delay of the second run of each case [s].
+    #[arg(long, value_name = "SECONDS", default_value_t = STARTUP_END, allow_negative_numbers = true)]
+    pub arming_delay: f64,
+    /// Dynamics model of the controller, observer, residuals and plant.
+    #[arg(long, default_value = ModelChoice::DEFAULT.name(), value_parser = ModelChoice::NAMES)]
+    pub model: String,
+}
+
+/// Runs one case with the arming delay `arming` [s] and bias compensation on.
+fn run_case(setup: &Setup, case: &Case, arming: f64) -> anyhow::Result<RunOutcome<3>> {
+    let mut scenario = Scenario::load(case.scenario)?;
+    scenario.detection.detector = case.detector;
+    scenario.detection.arming_delay = arming;
+    scenario.identification.bias_compensation = true;
+    Ok(setup.run(&scenario, case.estimator)?)
+}
+
+/// Stages a run's summary and figures in `dir`.
+fn stage_case(files: &mut StagedFiles, dir: &Path, outcome: &RunOutcome<3>) -> anyhow::Result<()> {
+    let summary = Summary::of(outcome, STARTUP_END);
+    stage(
+        files,
+        &dir.join("summary.json"),
+        serde_json::to_string_pretty(&summary)?.as_bytes(),
+    )?;
+    let title = format!(
+        "{}, {}, {} detector",
+        outcome.scenario, outcome.estimator, outcome.detector
+    );
+    let detection = plot::detection_svg(
+        &title,
+        &outcome.rows,
+        &outcome.phases,
+        &outcome.detections.events,
+        outcome.threshold,
+        STARTUP_END,
+    )?;
+    stage(files, &dir.join("detection.svg"), detection.as_bytes())?;
+    let identification = &outcome.identification;
+    let force = plot::force_estimate_svg(
+        &title,
+        &outcome.rows,
+        &outcome.phases,
+        &identification.force,
+        Some(identification.force_compensated.as_slice()),
+        STARTUP_END,
+    )?;
+    stage(files, &dir.join("force.svg"), force.as_bytes())?;
+    if let Some(thresholds) = &outcome.momentum_thresholds {
+        let momentum = plot::momentum_residual_svg(
+            &title,
+            &outcome.rows,
+            &outcome.phases,
+            &outcome.detections.events,
+            thresholds,
+            STARTUP_END,
+        )?;
+        stage(files, &dir.join("momentum.svg"), momentum.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// Runs `detector compare`.
+pub fn run(args: CompareArgs) -> anyhow::Result<()> {
+    if !(args.arming_delay.is_finite() && args.arming_delay >= 0.0) {
+        anyhow::bail!(
+            "--arming-delay: must be a finite number of seconds ≥ 0, got `{}`",
+            args.arming_delay
+        );
+    }
+    let setup = Setup::new(args.model.parse()?)?;
+    let cases = cases();
+    let mut files = StagedFiles::new();
+    let mut results = Vec::with_capacity(cases.len());
+    // One case at a time in memory (its rows are large), its two runs in parallel.
+    for case in &cases {
+        let (plain, armed) = rayon::join(
+            || run_case(&setup, case, 0.0),
+            || run_case(&setup, case, args.arming_delay),
+        );
+        let (plain, armed) = (plain?, armed?);
+        stage_case(&mut files, &args.out.join(case.folder()), &plain)?;
+        results.push(CaseResult {
+            case: *case,
+            plain: Summary::of(&plain, STARTUP_END),
+            armed: Summary::of(&armed, STARTUP_END),
+        });
+    }
+    let detection = detection_table(&results, args.arming_delay);
+    let identification = identification_table(&results);
+    let report = format!(
+        "# Detectors compared (`detector compare`, `{}` model)\n\n\
+         ## Detection\n\n\
+         Each push: ✓ +delay (phase of detection) or ✗. False alarms: incorrect events starting \
+         before {STARTUP_END} s + after it (those listed with start and phase).\n\n{detection}\n\
+         ## Identification\n\n\
+         Force error of each push, mean ‖f̂ − f‖/‖f‖ over its second half: from r as it is / \
+         bias-compensated (— when the push was not detected).\n\n{identification}",
+        setup.model_name()
+    );
+    stage(&mut files, &args.out.join("compare.md"), report.as_bytes())?;
+    files
+        .commit()
+        .with_context(|| format!("writing into `{}`", args.out.display()))?;
+    super::run::print_stdout(&format!(
+        "{detection}\n{identification}\nreport: {}\n",
+        args.out.join("compare.md").display()
+    ))
+}
