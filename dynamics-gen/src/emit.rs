@@ -363,7 +363,7 @@ pub fn expand_registry(entries: &[RegistryEntry]) -> TokenStream {
         let module = format_ident!("{}", e.name);
         let ty = format_ident!("{}", e.type_name);
         let file = format!("/{}.rs", e.name);
-        let doc = format!(" The generated model of `{}`.", e.name);
+        let doc = format!(" The generated model of `{}` ({} joints).", e.name, e.dof);
         quote! {
             #[doc = #doc]
             pub mod #module {

@@ -154,3 +154,77 @@ fn compiled_elbow3r_satisfies_m_dot_equals_c_plus_c_transpose() {
     let robot = common::elbow3r();
     common::assert_skew_property(&Elbow3R, &states::<3>(&robot, 5, 2_000));
 }
+
+#[test]
+fn antiparallel_axes_match_newton_euler() {
+    // α₁ = π and α₂ = −π: joints 1–3 are one run whose cumulative angles carry signs
+    // (θ₁ − θ₂, θ₁ − θ₂ + θ₃); α₃ = π/2 ends it.
+    let robot = RobotDescription::parse(
+        "antiparallel",
+        r#"
+gravity = [0.0, -9.81, -1.0]
+[[joint]]
+kind = "revolute"
+a = 0.4
+alpha = "pi"
+d = 0.1
+[joint.link]
+mass = 3.0
+com = [-0.2, 0.0, 0.01]
+cylinder = { length = 0.4, radius = 0.04, axis = "x" }
+[[joint]]
+kind = "revolute"
+a = 0.3
+alpha = "-pi"
+d = 0.05
+[joint.link]
+mass = 2.0
+com = [-0.15, 0.02, 0.0]
+inertia = [[0.003, 0.0, 0.0], [0.0, 0.02, 0.0], [0.0, 0.0, 0.021]]
+[[joint]]
+kind = "revolute"
+a = 0.2
+alpha = "pi/2"
+d = 0.0
+[joint.link]
+mass = 1.0
+com = [-0.1, 0.0, 0.0]
+cylinder = { length = 0.2, radius = 0.02, axis = "x" }
+[[joint]]
+kind = "revolute"
+a = 0.1
+alpha = 0
+d = 0.0
+[joint.link]
+mass = 0.5
+com = [-0.05, 0.0, 0.0]
+cylinder = { length = 0.1, radius = 0.02, axis = "x" }
+"#,
+        "antiparallel.toml",
+    )
+    .expect("valid");
+    let pipeline = dynamics_gen::pipeline(&robot).expect("derivable");
+    let sums: Vec<&str> = pipeline
+        .simplifier
+        .symbols
+        .angles()
+        .iter()
+        .filter(|a| matches!(a.kind, dynamics_gen::symbolic::AngleKind::Sum { .. }))
+        .map(|a| a.label.as_str())
+        .collect();
+    assert_eq!(sums, ["12", "123"]);
+    let uses = |label: &str| {
+        pipeline
+            .functions
+            .iter()
+            .any(|f| f.labels.values().any(|l| l[1..] == *label))
+    };
+    assert!(uses("12") && uses("123"), "the signed sums are used");
+    let generic = NewtonEuler::<4>::new(&robot).expect("4 joints");
+    compare_models(
+        &Interpreted::<4>::new(&robot),
+        &generic,
+        &states::<4>(&robot, 6, 10_000),
+        TOL,
+    );
+}
