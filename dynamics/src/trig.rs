@@ -13,6 +13,10 @@
 /// Below this magnitude the Cody–Waite reduction is exact enough; above, `std` reduces.
 const MEDIUM_LIMIT: f64 = 1647099.0;
 
+/// 2⁻¹⁵ and 2⁻⁴⁸: when |y| falls below these fractions of |x|, the reduction cancelled.
+const CANCEL_2: f64 = 1.0 / 32768.0;
+const CANCEL_3: f64 = 1.0 / 281474976710656.0;
+
 // fdlibm's constants, bit for bit.
 const TO_INT: f64 = 6755399441055744.0; // 1.5·2⁵²: adding it rounds to an integer
 const INV_PIO2: f64 = f64::from_bits(0x3FE45F30_6DC9C883);
@@ -53,7 +57,8 @@ pub fn sin_cos2(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
 
 #[inline(always)]
 fn sin_cos_lanes<const L: usize>(x: [f64; L]) -> ([f64; L], [f64; L]) {
-    if !x.iter().all(|x| x.abs() < MEDIUM_LIMIT) {
+    // Tested on all lanes without a short circuit, so that it stays one packed compare.
+    if !x.iter().fold(true, |all, x| all & (x.abs() < MEDIUM_LIMIT)) {
         return (x.map(f64::sin), x.map(f64::cos));
     }
     let lanes = |f: &dyn Fn(usize) -> f64| -> [f64; L] { std::array::from_fn(f) };
@@ -64,10 +69,13 @@ fn sin_cos_lanes<const L: usize>(x: [f64; L]) -> ([f64; L], [f64; L]) {
     let mut r = lanes(&|i| x[i] - f[i] * PIO2_1); // exact: f·PIO2_1 has at most 53 bits
     let mut w = lanes(&|i| f[i] * PIO2_1T);
     let mut y = lanes(&|i| r[i] - w[i]);
-    let exponent = |v: f64| ((v.to_bits() >> 52) & 0x7ff) as i64;
-    let cancels =
-        |y: &[f64; L], limit: i64| (0..L).any(|i| exponent(x[i]) - exponent(y[i]) > limit);
-    if cancels(&y, 16) {
+    // fdlibm takes another round when the exponents of x and y differ by more than 16 (then
+    // 49); |y| < 2⁻¹⁵|x| (then 2⁻⁴⁸|x|) holds in all those cases, and is a packed compare
+    // (all lanes tested, no short circuit).
+    let cancels = |y: &[f64; L], ratio: f64| {
+        (0..L).fold(false, |any, i| any | (y[i].abs() < x[i].abs() * ratio))
+    };
+    if cancels(&y, CANCEL_2) {
         // x is close to a multiple of π/2: a second round, good to 118 bits, and a third
         // where even that cancels. Both are merely more precise, so all lanes take them.
         let t = r;
@@ -75,7 +83,7 @@ fn sin_cos_lanes<const L: usize>(x: [f64; L]) -> ([f64; L], [f64; L]) {
         r = lanes(&|i| t[i] - w[i]);
         w = lanes(&|i| f[i] * PIO2_2T - ((t[i] - r[i]) - w[i]));
         y = lanes(&|i| r[i] - w[i]);
-        if cancels(&y, 49) {
+        if cancels(&y, CANCEL_3) {
             let t = r;
             w = lanes(&|i| f[i] * PIO2_3);
             r = lanes(&|i| t[i] - w[i]);
