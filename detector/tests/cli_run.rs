@@ -143,20 +143,13 @@ fn bad_scenario_files_name_the_key_and_write_nothing() {
 }
 
 #[test]
-fn unknown_or_unimplemented_options_are_refused() {
+fn unknown_options_are_refused() {
     let output = detector(&["run", "ideal", "--estimator", "kalman"]);
     assert!(!output.status.success());
     assert!(stderr(&output).contains("kalman"));
-    for detector_name in ["momentum", "combined"] {
-        let output = detector(&["run", "ideal", "--detector", detector_name]);
-        assert!(!output.status.success());
-        assert!(
-            stderr(&output).contains("not implemented yet"),
-            "{}",
-            stderr(&output)
-        );
-    }
+    // The detectors themselves (`momentum`, `combined`) are tested in tests/beyond_cli.rs.
     let output = detector(&["run", "ideal", "--detector", "psychic"]);
+    assert!(!output.status.success());
     assert!(stderr(&output).contains("unknown detector"));
 }
 
