@@ -21,10 +21,10 @@ use crate::symbolic::{AngleKind, Poly, Symbols, Var};
 #[derive(Debug, thiserror::Error)]
 pub enum DeriveError {
     /// A constant of the description is not a finite number.
-    #[error("joint {joint}: `{key}`: {value} is not a finite number")]
+    #[error("{}`{key}`: {value} is not a finite number", joint.map(|j| format!("joint {j}: ")).unwrap_or_default())]
     NotFinite {
-        /// The joint, numbered from 1.
-        joint: usize,
+        /// The joint, numbered from 1 (`None` for a key of the robot as a whole).
+        joint: Option<usize>,
         /// The key.
         key: &'static str,
         /// The value.
@@ -84,8 +84,13 @@ struct Frame {
     p: [Poly; 3],
 }
 
+/// `value` of `key` of joint `joint` (1-based; 0 for the robot as a whole) as an exact rational.
 fn exact(joint: usize, key: &'static str, value: f64) -> Result<Rational, DeriveError> {
-    rational::from_f64(value).ok_or(DeriveError::NotFinite { joint, key, value })
+    rational::from_f64(value).ok_or(DeriveError::NotFinite {
+        joint: (joint > 0).then_some(joint),
+        key,
+        value,
+    })
 }
 
 /// (sin, cos) of a constant angle: exact 0/±1 for multiples of π/2, symbols otherwise.
@@ -359,5 +364,28 @@ fn inertia_tensor(
             out[axis.index()][axis.index()] = axial;
             Ok(out)
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_non_finite_constant_is_an_error_naming_joint_and_key() {
+        // Descriptions are validated when parsed; one built in code can still hold a NaN.
+        let mut robot = RobotDescription::parse(
+            "one",
+            "gravity = [0.0, 0.0, -9.81]\n[[joint]]\nkind = \"revolute\"\na = 0.5\nalpha = 0\nd = 0.0\n[joint.link]\nmass = 1.0\ncom = [0.0, 0.0, 0.0]\ncylinder = { length = 0.5, radius = 0.1, axis = \"x\" }\n",
+            "one.toml",
+        )
+        .expect("valid");
+        robot.joints[0].a = f64::NAN;
+        let error = derive(&robot).unwrap_err().to_string();
+        assert_eq!(error, "joint 1: `a`: NaN is not a finite number");
+        robot.joints[0].a = 0.5;
+        robot.gravity[2] = f64::INFINITY;
+        let error = derive(&robot).unwrap_err().to_string();
+        assert_eq!(error, "`gravity`: inf is not a finite number");
     }
 }
