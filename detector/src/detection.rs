@@ -1,9 +1,12 @@
 //! Threshold detection (paper eq. 25) and the bookkeeping of DESIGN §5: events (maximal
-//! intervals with |σ| ≥ ρ), each classified as correct or incorrect, and, for every applied
-//! force ("push"), whether and how soon it was detected.
+//! intervals where the collision signal Π is set: |σ| ≥ ρ for the paper's detector, or that of
+//! another [`crate::collision`] detector), each classified as correct or incorrect, and, for
+//! every applied force ("push"), whether and how soon it was detected.
 //!
 //! An event is *correct* when it begins while a force acts or within 5/k_σ after one ends
-//! (five time constants of the residual filter, by which σ has decayed to e⁻⁵ of its value);
+//! (five time constants of the residual filter, by which σ has decayed to e⁻⁵ of its value;
+//! for a detector that reads r, k_σ is the gain of the slowest residual it reads,
+//! [`crate::collision::DetectorKind::grace_gain`]);
 //! any other event is an incorrect detection (a false alarm). A push is *detected* when a
 //! correct event begins during it or within those 5/k_σ after it; its delay is the time from
 //! the push's start to the first such event's start.
@@ -37,12 +40,13 @@ pub fn phase_at(phases: &[Phase], t: f64) -> &str {
         .map_or("-", |p| p.label.as_str())
 }
 
-/// A maximal interval of samples with |σ| ≥ ρ.
+/// A maximal interval of samples where the collision signal is set (|σ| ≥ ρ for the paper's
+/// detector).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Event {
-    /// First sample above the threshold [s].
+    /// First sample of the interval [s].
     pub start: f64,
-    /// Last sample above the threshold [s].
+    /// Last sample of the interval [s].
     pub end: f64,
     /// Phase at `start`.
     pub phase: String,

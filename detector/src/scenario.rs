@@ -170,8 +170,9 @@ impl DetectionSection {
 #[derive(Debug, Clone, PartialEq, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct IdentificationSection {
-    /// Optional: subtract from r its value just before each event (its bias from a model
-    /// error) before isolating the joints and estimating the force; default false.
+    /// Optional: subtract from r its value 5/K_r before each new contact's first event (its
+    /// bias from a model error) before isolating the joints and estimating the force; default
+    /// false.
     #[serde(default)]
     pub bias_compensation: bool,
 }
@@ -448,6 +449,39 @@ mod tests {
         assert!(message("end = 2.8", "end = 2.1").contains("`force[0]`"));
         assert!(message("duration = 13.0", "duration = \"long\"").contains("duration"));
         assert!(message("name = \"ideal\"\n", "").contains("name"));
+    }
+
+    /// The optional detection and identification keys that `ideal.toml` documents in comments
+    /// parse when uncommented; absent, they default to the paper's detector.
+    #[test]
+    fn documented_detection_keys_parse() {
+        let defaults = Scenario::load("ideal").unwrap();
+        assert_eq!(defaults.detection.detector, DetectorKind::Energy);
+        assert_eq!(defaults.detection.momentum_thresholds, None);
+        assert_eq!(defaults.detection.arming_delay, 0.0);
+        assert!(!defaults.identification.bias_compensation);
+        let text = BUILTIN[0]
+            .1
+            .replace("# detector = \"energy\"", "detector = \"combined\"")
+            .replace("# momentum_", "momentum_")
+            .replace("# arming_delay = 0.0", "arming_delay = 0.5")
+            .replace("# [identification]", "[identification]")
+            .replace("# bias_compensation = false", "bias_compensation = true");
+        let scenario = Scenario::parse(&text, "uncommented").unwrap();
+        let detection = &scenario.detection;
+        assert_eq!(detection.detector, DetectorKind::Combined);
+        assert_eq!(detection.momentum_thresholds, Some([3.0, 10.0, 2.0]));
+        assert_eq!(detection.momentum_margin, DEFAULT_MOMENTUM_MARGIN);
+        assert_eq!(detection.momentum_floor, DEFAULT_MOMENTUM_FLOOR);
+        assert_eq!(detection.arming_delay, 0.5);
+        // The force-free calibration starts where the detector is armed, if that is later
+        // than the start-up's end.
+        assert_eq!(detection.calibration().from, 0.5);
+        assert_eq!(
+            defaults.detection.calibration().from,
+            crate::report::STARTUP_END
+        );
+        assert!(scenario.identification.bias_compensation);
     }
 
     #[test]

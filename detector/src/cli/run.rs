@@ -38,8 +38,9 @@ pub struct RunArgs {
     /// [default: the scenario's `detection.arming_delay`, else 0].
     #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
     pub arming_delay: Option<String>,
-    /// Subtract from r its value just before each event (a model error's bias) when isolating
-    /// joints and estimating the force (sets the scenario's `identification.bias_compensation`).
+    /// Subtract from r its value 5/K_r before each new contact's first detection (a model
+    /// error's bias) when isolating joints and estimating the force (sets the scenario's
+    /// `identification.bias_compensation`).
     #[arg(long)]
     pub bias_compensation: bool,
     /// Dynamics model of the controller, observer, residuals and plant: the closed form
