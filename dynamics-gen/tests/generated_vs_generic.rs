@@ -5,7 +5,7 @@
 mod common;
 
 use common::{Interpreted, compare_models, random_chain, states};
-use dynamics::generated::Planar2R;
+use dynamics::generated::{Planar2R, Scara};
 use dynamics::{DynamicsModel, Elbow3R, NewtonEuler};
 use dynamics_gen::RobotDescription;
 
@@ -67,6 +67,21 @@ fn compiled_planar2r_matches_newton_euler() {
         1e-14,
     );
     common::assert_skew_property(&Planar2R, &states[..1000]);
+}
+
+#[test]
+fn compiled_scara_matches_newton_euler() {
+    // Compiles what the other built-ins do not: a prismatic joint's position and a revolute
+    // joint's inexact offset added before its sine and cosine.
+    let robot = RobotDescription::load(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../dynamics/robots/scara.toml"
+    ))
+    .expect("valid");
+    let generic = NewtonEuler::<4>::new(&robot).expect("4 joints");
+    let states = states::<4>(&robot, 7, 10_000);
+    compare_models(&Scara, &generic, &states, TOL);
+    common::assert_skew_property(&Scara, &states[..1000]);
 }
 
 fn random_chains_match<const N: usize>(seeds: std::ops::Range<u64>) {

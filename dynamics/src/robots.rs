@@ -6,6 +6,7 @@ use crate::description::RobotDescription;
 pub const BUILTIN: &[(&str, &str)] = &[
     ("elbow3r", include_str!("../robots/elbow3r.toml")),
     ("planar2r", include_str!("../robots/planar2r.toml")),
+    ("scara", include_str!("../robots/scara.toml")),
 ];
 
 /// The names of the built-in descriptions.
