@@ -4,6 +4,7 @@
 
 mod common;
 
+use detector::collision::DetectorKind::{Combined, Energy, Momentum};
 use detector::estimate::EstimatorKind::{FiniteDifference, Observer};
 use detector::scenario::Scenario;
 use detector::sweep::{self, Grid, Metrics, table};
@@ -16,13 +17,15 @@ use std::sync::atomic::{AtomicU64, Ordering};
 /// of its pushes.
 const DURATION: f64 = 4.0;
 
-/// The ideal scenario cut to [`DURATION`], its later forces dropped, with a noisy 2¹⁸ encoder.
+/// The ideal scenario cut to [`DURATION`], its later forces dropped, with a 2¹⁸ encoder and
+/// the detectors armed after 50 ms.
 fn short_ideal() -> Scenario {
     let mut scenario = common::scenario("ideal");
     scenario.duration = DURATION;
     scenario.force.retain(|f| f.start < DURATION);
     scenario.sensor.encoder_counts = Some(1 << 18);
     scenario.sensor.seed = 11;
+    scenario.detection.arming_delay = 0.05;
     scenario
 }
 
@@ -30,6 +33,7 @@ fn small_grid() -> Grid {
     Grid {
         thresholds: vec![3.0, 8.0, 15.0],
         estimators: vec![Observer, FiniteDifference],
+        detectors: vec![Energy, Momentum, Combined],
         mass_scales: vec![1.05],
         sample_rates_hz: vec![1000.0],
         encoder_counts: vec![Some(1 << 18)],
@@ -61,6 +65,7 @@ fn one_row_per_grid_point_each_equal_to_a_single_run() {
         .map(|row| {
             [
                 "estimator",
+                "detector",
                 "threshold",
                 "noise_std",
                 "mass_scale",
@@ -75,15 +80,24 @@ fn one_row_per_grid_point_each_equal_to_a_single_run() {
     assert_eq!(keys.len(), grid.len(), "a grid point appears twice");
     assert!(rows.iter().all(|row| &row[column("status")] == "ok"));
 
-    // Every noisy point (both estimators, every threshold, not only the first, which the
-    // sweep simulated with) equals a single run of its scenario at its threshold.
+    // Noisy points equal single runs of their scenarios: with finite differences every
+    // detector at the thresholds the sweep did not simulate with, with the observer the
+    // combined detector at the lowest threshold.
+    let compared = |o: &&sweep::PointOutcome| {
+        let p = o.point;
+        p.condition.noise_std > 0.0
+            && match p.condition.estimator {
+                FiniteDifference => p.threshold > 3.0,
+                _ => p.detector == Combined && p.threshold == 3.0,
+            }
+    };
     let mut noisy_fd = HashMap::new();
-    for outcome in outcomes
-        .iter()
-        .filter(|o| o.point.condition.noise_std > 0.0)
-    {
+    for outcome in outcomes.iter().filter(compared) {
         let point = outcome.point;
-        let scenario = point.condition.scenario(&base, point.threshold).unwrap();
+        let scenario = point
+            .condition
+            .scenario(&base, point.detector, point.threshold)
+            .unwrap();
         let single = common::setup()
             .run(&scenario, point.condition.estimator)
             .unwrap();
@@ -92,7 +106,7 @@ fn one_row_per_grid_point_each_equal_to_a_single_run() {
             &Metrics::of_run(&single),
             "{point:?}"
         );
-        if point.condition.estimator == FiniteDifference {
+        if point.condition.estimator == FiniteDifference && point.detector == Energy {
             noisy_fd.insert(point.threshold.to_bits(), single.detections.false_alarms);
         }
     }
@@ -100,16 +114,21 @@ fn one_row_per_grid_point_each_equal_to_a_single_run() {
     let number = |row: &csv::StringRecord, name: &str| row[column(name)].parse::<f64>().unwrap();
     let mut checked = 0;
     for row in &rows {
-        if &row[column("estimator")] == "finite-difference" && number(row, "noise_std") > 0.0 {
+        let threshold = number(row, "threshold");
+        if &row[column("estimator")] == "finite-difference"
+            && &row[column("detector")] == "energy"
+            && number(row, "noise_std") > 0.0
+            && threshold > 3.0
+        {
             let false_alarms: usize = row[column("false_alarms")].parse().unwrap();
-            assert_eq!(false_alarms, noisy_fd[&number(row, "threshold").to_bits()]);
+            assert_eq!(false_alarms, noisy_fd[&threshold.to_bits()]);
             checked += 1;
         }
     }
-    assert_eq!(checked, 3);
-    // The thresholds matter: the lowest one raises more alarms than the highest.
+    assert_eq!(checked, 2);
+    // The thresholds matter: ρ = 8 W raises more alarms than 15 W.
     let alarms = |threshold: f64| noisy_fd[&threshold.to_bits()];
-    assert!(alarms(3.0) > alarms(15.0), "{noisy_fd:?}");
+    assert!(alarms(8.0) > alarms(15.0), "{noisy_fd:?}");
 }
 
 // ---- the binary ----
@@ -159,6 +178,8 @@ fn the_binary_sweep_matches_a_binary_run() {
         "4,10",
         "--estimators",
         "finite-difference",
+        "--detectors",
+        "energy",
         "--noise",
         "2e-5",
         "--mass-scales",

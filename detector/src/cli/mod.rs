@@ -28,8 +28,8 @@ enum Command {
     /// Run the energy, momentum and combined detectors side by side on the built-in scenarios
     /// and print the detection and force-identification tables.
     Compare(compare::CompareArgs),
-    /// Run a grid of thresholds × estimators × sensors × mass errors in parallel and write
-    /// the trade-off between false alarms, missed pushes and detection delay.
+    /// Run a grid of thresholds × estimators × detectors × sensors × mass errors in parallel
+    /// and write the trade-off between false alarms, missed pushes and detection delay.
     Sweep(sweep::SweepArgs),
 }
 

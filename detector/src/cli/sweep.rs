@@ -2,6 +2,7 @@
 //! the trade-off figure `tradeoff.svg`.
 
 use anyhow::Context as _;
+use detector::collision::DetectorKind;
 use detector::estimate::EstimatorKind;
 use detector::experiment::{ModelChoice, Setup};
 use detector::report::{StagedFiles, stage};
@@ -19,17 +20,19 @@ use std::time::Instant;
 Every dimension takes a comma-separated list of values and ranges START:END:COUNT (COUNT \
 evenly spaced values, both ends included): `--thresholds 2:20:10` is 2, 4, ..., 20; \
 `--noise 0,1e-5,1e-4`. Every combination is one grid point; the default grid is \
-10 thresholds × 2 estimators × 1 detector × 2 noise levels × 5 mass scales = 200 points.
+10 thresholds × 2 estimators × 2 detectors × 5 mass scales (noise, resolution and rate the \
+scenario's) = 200 points.
 
-Each grid point but for its threshold is simulated once (the residuals do not depend on ρ) \
-and its events are found at every threshold; the points run in parallel on every core, with \
-a progress bar when stderr is a terminal.
+Each grid point but for its detector and threshold is simulated once (the residuals do not \
+depend on them) and its events are found for every detector and threshold; the simulations \
+run in parallel on every core, with a progress bar when stderr is a terminal.
 
 Writes DIR/sweep.csv (one row per grid point: the grid values, then pushes, detected, \
-missed, false alarms, mean and max detection delay, velocity-estimation error; a diverged \
+missed, false alarms, mean and max detection delay, velocity-estimation error, force \
+identification error; a diverged \
 run is a row with status `diverged: ...`) and DIR/tradeoff.svg (missed pushes against false \
-alarms, and mean detection delay against ρ, one curve per estimator, averaged over the other \
-dimensions), and prints those curves (or, with `--print points`, every grid point). Nothing is written if the sweep fails.")]
+alarms, and mean detection delay against ρ, one curve per estimator and detector, averaged \
+over the other dimensions), and prints those curves (or, with `--print points`, every grid point). Nothing is written if the sweep fails.")]
 pub struct SweepArgs {
     /// Base scenario: a built-in name (`ideal`, `uncertain`, `compliant`) or the path of a
     /// scenario file; every grid point is this scenario with the grid's values.
@@ -50,17 +53,14 @@ pub struct SweepArgs {
         default_value = "observer,finite-difference"
     )]
     pub estimators: String,
-    /// Collision detectors: energy (|σ| ≥ ρ, eq. 25).
-    #[arg(long, value_name = "LIST", default_value = "energy")]
+    /// Collision detectors: energy (|σ| ≥ ρ, eq. 25), momentum (|rᵢ| ≥ ρᵢ, thresholds from the
+    /// scenario or calibrated; ρ does not apply), combined (either).
+    #[arg(long, value_name = "LIST", default_value = "energy,combined")]
     pub detectors: String,
-    /// Standard deviations of the Gaussian noise on every measured q [rad].
-    #[arg(
-        long,
-        value_name = "LIST",
-        default_value = "0,1e-5",
-        allow_hyphen_values = true
-    )]
-    pub noise: String,
+    /// Standard deviations of the Gaussian noise on every measured q [rad] [default: the
+    /// scenario's].
+    #[arg(long, value_name = "LIST", allow_hyphen_values = true)]
+    pub noise: Option<String>,
     /// Encoder resolutions [counts per revolution]: whole numbers, powers like 2^18, or
     /// `exact` [default: the scenario's].
     #[arg(long, value_name = "LIST", allow_hyphen_values = true)]
@@ -91,17 +91,6 @@ pub struct SweepArgs {
     pub print: String,
 }
 
-/// The `--detectors` values: only the energy detector exists so far.
-fn detector(name: &str) -> Result<&'static str, String> {
-    match name {
-        "energy" => Ok("energy"),
-        "momentum" | "combined" => Err(format!(
-            "`{name}` is not available yet (only `energy`, the paper's |σ| ≥ ρ)"
-        )),
-        other => Err(format!("unknown detector `{other}` (expected energy)")),
-    }
-}
-
 /// Runs `detector sweep`.
 pub fn run(args: SweepArgs) -> anyhow::Result<()> {
     let mut scenario = Scenario::load(&args.scenario)?;
@@ -114,8 +103,11 @@ pub fn run(args: SweepArgs) -> anyhow::Result<()> {
         &args.estimators,
         str::parse::<EstimatorKind>,
     )?;
-    parse_names("--detectors", &args.detectors, detector)?;
-    let noise_std = parse_reals("--noise", &args.noise, Bound::NonNegative)?;
+    let detectors = parse_names("--detectors", &args.detectors, str::parse::<DetectorKind>)?;
+    let noise_std = match &args.noise {
+        Some(text) => parse_reals("--noise", text, Bound::NonNegative)?,
+        None => vec![scenario.sensor.noise_std],
+    };
     let encoder_counts = match &args.encoder_counts {
         Some(text) => parse_counts("--encoder-counts", text)?,
         None => vec![scenario.sensor.encoder_counts],
@@ -128,6 +120,7 @@ pub fn run(args: SweepArgs) -> anyhow::Result<()> {
     let grid = Grid {
         thresholds,
         estimators,
+        detectors,
         mass_scales,
         sample_rates_hz,
         encoder_counts,
@@ -179,7 +172,7 @@ pub fn run(args: SweepArgs) -> anyhow::Result<()> {
         String::new()
     };
     super::run::print_stdout(&format!(
-        "{}\n{} grid points from {simulations} simulations in {:.2} s on {} threads{note}\nwrote {} and {}\n",
+        "{}\n{} grid points from {simulations} simulated conditions in {:.2} s on {} threads{note}\nwrote {} and {}\n",
         if args.print == "points" {
             table::text_table(&outcomes)
         } else {

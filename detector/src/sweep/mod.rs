@@ -1,19 +1,22 @@
-//! `detector sweep`: one scenario run over a grid — thresholds × estimators × noise levels ×
-//! encoder resolutions × plant mass scales × sample rates — in parallel, each grid point
-//! summarized by its detection outcome and its velocity-estimation error.
+//! `detector sweep`: one scenario run over a grid — thresholds × estimators × detectors ×
+//! noise levels × encoder resolutions × plant mass scales × sample rates — in parallel, each
+//! grid point summarized by its detection outcome, its velocity-estimation error and its
+//! force-identification error.
 //!
-//! The residual traces do not depend on the threshold ρ: ρ enters only the collision signal
-//! Π = |σ| ≥ ρ (eq. 25), and nothing in the loop reads Π back. So every *condition* (a grid
-//! point but for its threshold) is simulated once, and its events are found at each threshold
-//! from that one σ trace, exactly as a single run at that threshold finds them
-//! (`tests/sweep.rs` compares grid points with single runs).
+//! The residual traces do not depend on the detector or its threshold ρ: they enter only the
+//! collision signal Π (eq. 25 for the energy detector), and nothing in the loop reads Π back.
+//! So every *condition* (a grid point but for its detector and threshold) is simulated once,
+//! and its events are found for each detector and threshold from those σ and r traces, exactly
+//! as a single run of that grid point finds them (`tests/sweep.rs` compares grid points with
+//! single runs).
 
 pub mod plot;
 pub mod table;
 pub mod tradeoff;
 pub mod values;
 
-use crate::detection::{Detections, collision_signal, detect};
+use crate::collision::{Arming, CollisionDetector, Detector, DetectorKind, EnergyThreshold};
+use crate::detection::{Detections, detect};
 use crate::estimate::EstimatorKind;
 use crate::experiment::{ExperimentError, RunOutcome, Setup};
 use crate::report::STARTUP_END;
@@ -29,6 +32,8 @@ pub struct Grid {
     pub thresholds: Vec<f64>,
     /// Velocity estimators.
     pub estimators: Vec<EstimatorKind>,
+    /// Collision detectors.
+    pub detectors: Vec<DetectorKind>,
     /// Plant mass scales (true masses ÷ nominal; 1.05 is the paper's +5 %).
     pub mass_scales: Vec<f64>,
     /// Sample rates of the digital loop [Hz].
@@ -39,7 +44,7 @@ pub struct Grid {
     pub noise_std: Vec<f64>,
 }
 
-/// A grid point but for its threshold: what one simulation runs.
+/// A grid point but for its detector and threshold: what one simulation runs.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Condition {
     /// Velocity estimator.
@@ -57,9 +62,11 @@ pub struct Condition {
 /// One point of the grid.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GridPoint {
-    /// Everything but the threshold.
+    /// Everything but the detector and the threshold.
     pub condition: Condition,
-    /// Threshold ρ [W].
+    /// Collision detector.
+    pub detector: DetectorKind,
+    /// Threshold ρ [W] of the energy residual.
     pub threshold: f64,
 }
 
@@ -91,6 +98,7 @@ impl Grid {
     pub fn len(&self) -> usize {
         self.thresholds.len()
             * self.estimators.len()
+            * self.detectors.len()
             * self.mass_scales.len()
             * self.sample_rates_hz.len()
             * self.encoder_counts.len()
@@ -104,14 +112,21 @@ impl Grid {
 }
 
 impl Condition {
-    /// `base` with this condition's mass scale, sample rate and sensor, and threshold ρ [W]:
-    /// the scenario a single `detector run` of this grid point reads. Checked like a file.
-    pub fn scenario(&self, base: &Scenario, threshold: f64) -> Result<Scenario, ScenarioError> {
+    /// `base` with this condition's mass scale, sample rate and sensor, the `detector` and its
+    /// threshold ρ [W]: the scenario a single `detector run` of this grid point reads. Checked
+    /// like a file.
+    pub fn scenario(
+        &self,
+        base: &Scenario,
+        detector: DetectorKind,
+        threshold: f64,
+    ) -> Result<Scenario, ScenarioError> {
         let mut scenario = base.clone();
         scenario.plant.mass_scale = self.mass_scale;
         scenario.sample_rate_hz = self.sample_rate_hz;
         scenario.sensor.encoder_counts = self.encoder_counts;
         scenario.sensor.noise_std = self.noise_std;
+        scenario.detection.detector = detector;
         scenario.detection.threshold = threshold;
         scenario.validate(&base.name)?;
         Ok(scenario)
@@ -139,14 +154,18 @@ pub struct Metrics {
     pub velocity_error: ErrorStats,
     /// ‖q̇ − q̇̂‖ after the start-up [rad/s].
     pub velocity_error_after_startup: ErrorStats,
+    /// Mean over the pushes of ‖f̂ − f‖/‖f‖ over each one's second half, f̂ = (Jᵀ)⁺r without
+    /// bias compensation (independent of the detector), `None` if no push has one.
+    pub force_error: Option<f64>,
 }
 
 impl Metrics {
-    /// The metrics of `detections` found in a run whose velocity errors are given.
+    /// The metrics of `detections` found in a run whose velocity and force errors are given.
     pub fn of(
         detections: &Detections,
         velocity_error: ErrorStats,
         velocity_error_after_startup: ErrorStats,
+        force_error: Option<f64>,
     ) -> Metrics {
         let delays: Vec<f64> = detections.pushes.iter().filter_map(|p| p.delay).collect();
         Metrics {
@@ -169,6 +188,7 @@ impl Metrics {
             max_delay: delays.iter().copied().reduce(f64::max),
             velocity_error,
             velocity_error_after_startup,
+            force_error,
         }
     }
 
@@ -178,8 +198,20 @@ impl Metrics {
             &outcome.detections,
             velocity_error(outcome, f64::NEG_INFINITY),
             velocity_error(outcome, STARTUP_END),
+            mean_force_error(outcome),
         )
     }
+}
+
+/// The mean of the pushes' force errors (without bias compensation), `None` if none has one.
+fn mean_force_error(outcome: &RunOutcome<3>) -> Option<f64> {
+    let errors: Vec<f64> = outcome
+        .identification
+        .pushes
+        .iter()
+        .filter_map(|p| p.force_error)
+        .collect();
+    (!errors.is_empty()).then(|| errors.iter().sum::<f64>() / errors.len() as f64)
 }
 
 /// The result of one grid point: its metrics, or why its simulation stopped.
@@ -208,7 +240,7 @@ pub enum SweepError {
 
 /// Runs every point of `grid` on `base` with `setup`'s model, the conditions in parallel
 /// (rayon's pool), and calls `progress(n)` each time `n` more grid points are done. The
-/// outcomes come in grid order: [`Grid::conditions`], thresholds innermost.
+/// outcomes come in grid order: [`Grid::conditions`], then detectors, thresholds innermost.
 pub fn run(
     setup: &Setup,
     base: &Scenario,
@@ -226,36 +258,45 @@ pub fn run(
         .conditions()
         .par_iter()
         .map(|condition| {
-            let outcomes =
-                run_condition(setup, base, forces.forces(), *condition, &grid.thresholds);
-            progress(grid.thresholds.len() as u64);
+            let outcomes = run_condition(setup, base, forces.forces(), *condition, grid);
+            progress((grid.detectors.len() * grid.thresholds.len()) as u64);
             outcomes
         })
         .collect::<Result<Vec<_>, SweepError>>()?;
     Ok(per_condition.into_iter().flatten().collect())
 }
 
-/// One simulation of `condition`, its events found at every threshold.
+/// One simulation of `condition`, its events found for every detector and threshold of `grid`.
 fn run_condition(
     setup: &Setup,
     base: &Scenario,
     forces: &[AppliedForce],
     condition: Condition,
-    thresholds: &[f64],
+    grid: &Grid,
 ) -> Result<Vec<PointOutcome>, SweepError> {
-    let scenario = condition.scenario(base, thresholds[0])?;
-    let point = |threshold| GridPoint {
-        condition,
-        threshold,
-    };
+    // Simulated with a detector that reads the momentum thresholds if any of the grid's does,
+    // so that they are calibrated (the residuals themselves are the same for every detector).
+    let simulated = grid
+        .detectors
+        .iter()
+        .copied()
+        .find(|d| d.uses_momentum())
+        .unwrap_or(grid.detectors[0]);
+    let scenario = condition.scenario(base, simulated, grid.thresholds[0])?;
+    let points = grid.detectors.iter().flat_map(|&detector| {
+        grid.thresholds.iter().map(move |&threshold| GridPoint {
+            condition,
+            detector,
+            threshold,
+        })
+    });
     let mut outcome = match setup.run(&scenario, condition.estimator) {
         Ok(outcome) => outcome,
         Err(ExperimentError::Simulation { error, .. }) => {
             let message = error.to_string();
-            return Ok(thresholds
-                .iter()
-                .map(|&threshold| PointOutcome {
-                    point: point(threshold),
+            return Ok(points
+                .map(|point| PointOutcome {
+                    point,
                     result: Err(message.clone()),
                 })
                 .collect());
@@ -264,28 +305,54 @@ fn run_condition(
     };
     let whole = velocity_error(&outcome, f64::NEG_INFINITY);
     let settled = velocity_error(&outcome, STARTUP_END);
-    Ok(thresholds
-        .iter()
-        .map(|&threshold| {
-            let detections = detections_at(&mut outcome, forces, threshold);
-            PointOutcome {
-                point: point(threshold),
-                result: Ok(Metrics::of(&detections, whole, settled)),
-            }
+    let force_error = mean_force_error(&outcome);
+    points
+        .map(|point| {
+            let detections = detections_at(&mut outcome, &scenario, forces, &point)?;
+            Ok(PointOutcome {
+                point,
+                result: Ok(Metrics::of(&detections, whole, settled, force_error)),
+            })
         })
-        .collect())
+        .collect()
 }
 
-/// The detections of `outcome` at threshold ρ [W]: Π = |σ| ≥ ρ recomputed on every recorded
-/// sample (σ does not depend on ρ), then the events classified as the run classifies them.
+/// The detections of `outcome` (a run of `scenario`) with `point`'s detector and threshold:
+/// Π recomputed on every recorded sample from σ and r, which do not depend on either, silent
+/// until armed as in the run, then the events classified as the run classifies them.
 fn detections_at(
     outcome: &mut RunOutcome<3>,
+    scenario: &Scenario,
     forces: &[AppliedForce],
-    threshold: f64,
-) -> Detections {
+    point: &GridPoint,
+) -> Result<Detections, ExperimentError> {
+    let setup = |message: String| ExperimentError::Setup {
+        scenario: scenario.name.clone(),
+        message: format!("`detection`: {message}"),
+    };
+    let detector = match (point.detector, outcome.momentum_thresholds) {
+        (DetectorKind::Energy, _) => Detector::Energy(EnergyThreshold {
+            threshold: point.threshold,
+        }),
+        (kind, Some(thresholds)) => Detector::new(kind, point.threshold, thresholds)
+            .map_err(|error| setup(error.to_string()))?,
+        (kind, None) => {
+            return Err(setup(format!(
+                "the {kind} detector needs momentum thresholds and the run has none"
+            )));
+        }
+    };
+    let mut arming = Arming::new(outcome.arming_delay).map_err(|error| setup(error.to_string()))?;
+    let dt = scenario.timing().dt();
     for row in &mut outcome.rows {
-        row.collision = collision_signal(row.sigma, threshold);
+        row.collision = arming.step(dt) && detector.fires(row.sigma, &row.r);
     }
-    outcome.threshold = threshold;
-    detect(&outcome.rows, forces, &outcome.phases, outcome.k_sigma)
+    outcome.detector = point.detector;
+    outcome.threshold = point.threshold;
+    Ok(detect(
+        &outcome.rows,
+        forces,
+        &outcome.phases,
+        point.detector.grace_gain(outcome.k_sigma, &outcome.k_r),
+    ))
 }

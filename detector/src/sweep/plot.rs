@@ -1,9 +1,13 @@
 //! The sweep's figure, `tradeoff.svg`: on the left the ROC-style trade-off, missed pushes
-//! against false alarms after the start-up, one curve per estimator through its thresholds
-//! (each point labelled with its ρ); on the right the mean detection delay against ρ.
+//! against false alarms after the start-up, one curve per estimator (colour) and detector
+//! (line style: energy solid, momentum dotted, combined dashed) through its thresholds (each
+//! point labelled with its ρ); on the right the mean detection delay against ρ.
 
 use super::tradeoff::Curve;
+use crate::collision::DetectorKind;
+use crate::estimate::EstimatorKind;
 use crate::report::plot::PlotError;
+use plotters::coord::CoordTranslate;
 use plotters::prelude::*;
 use std::ops::Range;
 
@@ -23,6 +27,52 @@ fn draw_error<E: std::fmt::Debug>(error: E) -> PlotError {
         figure: "tradeoff".into(),
         message: format!("{error:?}"),
     }
+}
+
+/// A curve's colour: one per estimator.
+fn color(estimator: EstimatorKind) -> RGBColor {
+    let index = EstimatorKind::ALL
+        .iter()
+        .position(|&e| e == estimator)
+        .unwrap_or(0);
+    COLORS[index % COLORS.len()]
+}
+
+/// Draws one curve through `xy` with its markers, in the style of its detector, and enters it
+/// in the legend.
+fn draw_curve<'a, DB, CT>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    xy: &[(f64, f64)],
+    curve: &Curve,
+) -> Result<(), PlotError>
+where
+    DB: DrawingBackend + 'a,
+    CT: CoordTranslate<From = (f64, f64)>,
+{
+    let color = color(curve.estimator);
+    let style = color.stroke_width(2);
+    let points = xy.to_vec();
+    let annotation = match curve.detector {
+        DetectorKind::Energy => chart.draw_series(LineSeries::new(points, style)),
+        DetectorKind::Momentum => chart.draw_series(DashedLineSeries::new(points, 2, 4, style)),
+        DetectorKind::Combined => chart.draw_series(DashedLineSeries::new(points, 9, 5, style)),
+    }
+    .map_err(draw_error)?;
+    // The legend's sample: two segments, joined (solid), apart (dashed) or short (dotted).
+    let (first, second) = match curve.detector {
+        DetectorKind::Energy => ((0, 10), (10, 20)),
+        DetectorKind::Momentum => ((0, 2), (8, 10)),
+        DetectorKind::Combined => ((0, 8), (12, 20)),
+    };
+    annotation.label(curve.label()).legend(move |(x, y)| {
+        EmptyElement::at((x, y))
+            + PathElement::new(vec![(first.0, 0), (first.1, 0)], style)
+            + PathElement::new(vec![(second.0, 0), (second.1, 0)], style)
+    });
+    chart
+        .draw_series(xy.iter().map(|&at| Circle::new(at, 4, style)))
+        .map_err(draw_error)?;
+    Ok(())
 }
 
 /// A range over 0 and every finite value, padded so that markers on its edges show.
@@ -78,18 +128,14 @@ pub fn tradeoff_svg(curves: &[Curve], caption: &str) -> Result<String, PlotError
             .map_err(draw_error)?;
         // Pixel boxes of the labels drawn so far, so that crowded labels are skipped.
         let mut taken: Vec<(i32, i32)> = Vec::new();
-        for (i, curve) in curves.iter().enumerate() {
-            let color = COLORS[i % COLORS.len()];
+        for curve in curves {
+            let color = color(curve.estimator);
             let finished: Vec<_> = curve.points.iter().filter(|p| p.runs > 0).collect();
             let xy: Vec<(f64, f64)> = finished
                 .iter()
                 .map(|p| (x_of(p.false_alarms_after_startup), p.missed))
                 .collect();
-            chart
-                .draw_series(LineSeries::new(xy.clone(), color.stroke_width(2)).point_size(4))
-                .map_err(draw_error)?
-                .label(curve.label())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color));
+            draw_curve(&mut chart, &xy, curve)?;
             let mut labels = Vec::new();
             for (p, at) in finished.iter().zip(xy) {
                 let (px, py) = chart.backend_coord(&at);
@@ -138,17 +184,13 @@ pub fn tradeoff_svg(curves: &[Curve], caption: &str) -> Result<String, PlotError
             .light_line_style(WHITE.mix(0.0))
             .draw()
             .map_err(draw_error)?;
-        for (i, curve) in curves.iter().enumerate() {
-            let color = COLORS[i % COLORS.len()];
-            let xy = curve
+        for curve in curves {
+            let xy: Vec<(f64, f64)> = curve
                 .points
                 .iter()
-                .filter_map(|p| p.mean_delay.map(|d| (p.threshold, d)));
-            chart
-                .draw_series(LineSeries::new(xy, color.stroke_width(2)).point_size(4))
-                .map_err(draw_error)?
-                .label(curve.label())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color));
+                .filter_map(|p| p.mean_delay.map(|d| (p.threshold, d)))
+                .collect();
+            draw_curve(&mut chart, &xy, curve)?;
         }
         chart
             .configure_series_labels()

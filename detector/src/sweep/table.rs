@@ -1,5 +1,5 @@
 //! `sweep.csv`: one row per grid point, the grid values then the outcomes. Units: W, Hz,
-//! counts per revolution, rad, s, rad/s. An empty `encoder_counts` is an exact sensor; empty
+//! counts per revolution, rad, s, rad/s; `force_error` is relative (‖f̂ − f‖/‖f‖). An empty `encoder_counts` is an exact sensor; empty
 //! outcome cells are undefined (no push detected, or a diverged run, whose `status` says why).
 
 use super::PointOutcome;
@@ -30,6 +30,7 @@ struct CsvRow<'a> {
     velocity_error_max: Option<f64>,
     velocity_error_rms_after_startup: Option<f64>,
     velocity_error_max_after_startup: Option<f64>,
+    force_error: Option<f64>,
 }
 
 /// The CSV text of a sweep of scenario `scenario` with noise seed `seed`.
@@ -42,7 +43,7 @@ pub fn to_csv(scenario: &str, seed: u64, outcomes: &[PointOutcome]) -> Result<St
         writer.serialize(CsvRow {
             scenario,
             estimator: condition.estimator.name(),
-            detector: "energy",
+            detector: point.detector.name(),
             threshold: point.threshold,
             mass_scale: condition.mass_scale,
             sample_rate_hz: condition.sample_rate_hz,
@@ -65,6 +66,7 @@ pub fn to_csv(scenario: &str, seed: u64, outcomes: &[PointOutcome]) -> Result<St
             velocity_error_max: metrics.map(|m| m.velocity_error.max),
             velocity_error_rms_after_startup: metrics.map(|m| m.velocity_error_after_startup.rms),
             velocity_error_max_after_startup: metrics.map(|m| m.velocity_error_after_startup.max),
+            force_error: metrics.and_then(|m| m.force_error),
         })?;
     }
     let bytes = writer
@@ -80,8 +82,9 @@ pub fn to_csv(scenario: &str, seed: u64, outcomes: &[PointOutcome]) -> Result<St
 /// velocity-estimation error after the start-up.
 pub fn text_table(outcomes: &[PointOutcome]) -> String {
     let mut out = format!(
-        "{:<18} {:>6} {:>5} {:>7} {:>9} {:>8}  {:<22} {:>6} {:>7} {:>9} {:>10} {:>10}\n",
+        "{:<18} {:<9} {:>6} {:>5} {:>7} {:>9} {:>8}  {:<22} {:>6} {:>7} {:>9} {:>10} {:>10}\n",
         "estimator",
+        "detector",
         "ρ [W]",
         "mass",
         "f [Hz]",
@@ -101,8 +104,9 @@ pub fn text_table(outcomes: &[PointOutcome]) -> String {
             .encoder_counts
             .map_or_else(|| "exact".to_owned(), |c| c.to_string());
         out.push_str(&format!(
-            "{:<18} {:>6} {:>5} {:>7} {:>9} {:>8}  ",
+            "{:<18} {:<9} {:>6} {:>5} {:>7} {:>9} {:>8}  ",
             condition.estimator.name(),
+            point.detector.name(),
             point.threshold,
             condition.mass_scale,
             condition.sample_rate_hz,

@@ -1,8 +1,9 @@
-//! The trade-off curves of a sweep (ROC-style): for each estimator and each threshold ρ, the
-//! false alarms, the missed pushes and the detection delay, averaged over the other grid
-//! dimensions (noise levels, resolutions, mass scales, sample rates).
+//! The trade-off curves of a sweep (ROC-style): for each estimator and detector and each
+//! threshold ρ, the false alarms, the missed pushes and the detection delay, averaged over the
+//! other grid dimensions (noise levels, resolutions, mass scales, sample rates).
 
 use super::PointOutcome;
+use crate::collision::DetectorKind;
 use crate::estimate::EstimatorKind;
 use serde::Serialize;
 
@@ -25,11 +26,13 @@ pub struct TradeoffPoint {
     pub mean_delay: Option<f64>,
 }
 
-/// The curve of one estimator, thresholds ascending.
+/// The curve of one estimator and detector, thresholds ascending.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Curve {
     /// Velocity estimator.
     pub estimator: EstimatorKind,
+    /// Collision detector.
+    pub detector: DetectorKind,
     /// One point per threshold.
     pub points: Vec<TradeoffPoint>,
 }
@@ -37,32 +40,35 @@ pub struct Curve {
 impl Curve {
     /// The curve's label in figures and tables.
     pub fn label(&self) -> String {
-        self.estimator.to_string()
+        format!("{}, {}", self.estimator, self.detector)
     }
 }
 
-/// The curves of `outcomes`, estimators in order of first appearance.
+/// The curves of `outcomes`, one per (estimator, detector) in order of first appearance.
 pub fn curves(outcomes: &[PointOutcome]) -> Vec<Curve> {
-    let mut estimators: Vec<EstimatorKind> = Vec::new();
+    let mut keys: Vec<(EstimatorKind, DetectorKind)> = Vec::new();
     let mut thresholds: Vec<f64> = Vec::new();
     for outcome in outcomes {
-        if !estimators.contains(&outcome.point.condition.estimator) {
-            estimators.push(outcome.point.condition.estimator);
+        let key = (outcome.point.condition.estimator, outcome.point.detector);
+        if !keys.contains(&key) {
+            keys.push(key);
         }
         if !thresholds.contains(&outcome.point.threshold) {
             thresholds.push(outcome.point.threshold);
         }
     }
     thresholds.sort_by(f64::total_cmp);
-    estimators
-        .into_iter()
-        .map(|estimator| Curve {
+    keys.into_iter()
+        .map(|(estimator, detector)| Curve {
             estimator,
+            detector,
             points: thresholds
                 .iter()
                 .map(|&threshold| {
                     point(outcomes.iter().filter(|o| {
-                        o.point.condition.estimator == estimator && o.point.threshold == threshold
+                        o.point.condition.estimator == estimator
+                            && o.point.detector == detector
+                            && o.point.threshold == threshold
                     }))
                     .with_threshold(threshold)
                 })
@@ -116,11 +122,17 @@ fn point<'a>(outcomes: impl Iterator<Item = &'a PointOutcome>) -> TradeoffPoint 
     }
 }
 
-/// The curves as a text table: one line per estimator and threshold.
+/// The curves as a text table: one line per estimator, detector and threshold.
 pub fn text_table(curves: &[Curve]) -> String {
     let mut out = format!(
-        "{:<18} {:>8} {:>5} {:>13} {:>19} {:>7} {:>14}\n",
-        "estimator", "ρ [W]", "runs", "false alarms", "after start-up", "missed", "mean delay [s]"
+        "{:<28} {:>8} {:>5} {:>13} {:>19} {:>7} {:>14}\n",
+        "estimator, detector",
+        "ρ [W]",
+        "runs",
+        "false alarms",
+        "after start-up",
+        "missed",
+        "mean delay [s]"
     );
     for curve in curves {
         for p in &curve.points {
@@ -128,7 +140,7 @@ pub fn text_table(curves: &[Curve]) -> String {
                 .mean_delay
                 .map_or_else(|| "-".to_owned(), |d| format!("{d:.3}"));
             out.push_str(&format!(
-                "{:<18} {:>8} {:>5} {:>13.2} {:>19.2} {:>7.2} {:>14}{}\n",
+                "{:<28} {:>8} {:>5} {:>13.2} {:>19.2} {:>7.2} {:>14}{}\n",
                 curve.label(),
                 p.threshold,
                 p.runs,
@@ -168,6 +180,7 @@ mod tests {
                     encoder_counts: None,
                     noise_std: 0.0,
                 },
+                detector: DetectorKind::Energy,
                 threshold,
             },
             result: result
@@ -181,6 +194,7 @@ mod tests {
                     max_delay: mean_delay,
                     velocity_error: stats,
                     velocity_error_after_startup: stats,
+                    force_error: None,
                 })
                 .map_err(|()| "diverged".to_owned()),
         }
