@@ -111,6 +111,10 @@ fn bad_flags_name_the_flag_and_write_nothing() {
     }
     let unknown = detector(&["run", "ideal", "--detector", "psychic", "--out", out_arg]);
     assert!(stderr(&unknown).contains("energy, momentum or combined"));
+    for delay in ["soon", "-1"] {
+        let output = detector(&["compare", "--arming-delay", delay, "--out", out_arg]);
+        assert_refused(&output, "--arming-delay", &out);
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

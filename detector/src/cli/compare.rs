@@ -23,9 +23,10 @@ pub struct CompareArgs {
     /// Output folder.
     #[arg(long, value_name = "DIR", default_value = "out/compare")]
     pub out: PathBuf,
-    /// Arming delay of the second run of each case [s].
-    #[arg(long, value_name = "SECONDS", default_value_t = STARTUP_END, allow_negative_numbers = true)]
-    pub arming_delay: f64,
+    /// Arming delay of the second run of each case [s] [default: 0.25, the start-up stretch
+    /// the reports leave out].
+    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+    pub arming_delay: Option<String>,
     /// Dynamics model of the controller, observer, residuals and plant.
     #[arg(long, default_value = ModelChoice::DEFAULT.name(), value_parser = ModelChoice::NAMES)]
     pub model: String,
@@ -87,12 +88,10 @@ fn stage_case(files: &mut StagedFiles, dir: &Path, outcome: &RunOutcome<3>) -> a
 
 /// Runs `detector compare`.
 pub fn run(args: CompareArgs) -> anyhow::Result<()> {
-    if !(args.arming_delay.is_finite() && args.arming_delay >= 0.0) {
-        anyhow::bail!(
-            "--arming-delay: must be a finite number of seconds ≥ 0, got `{}`",
-            args.arming_delay
-        );
-    }
+    let arming = args
+        .arming_delay
+        .as_deref()
+        .map_or(Ok(STARTUP_END), super::run::arming_delay)?;
     let setup = Setup::new(args.model.parse()?)?;
     let cases = cases();
     let mut files = StagedFiles::new();
@@ -101,7 +100,7 @@ pub fn run(args: CompareArgs) -> anyhow::Result<()> {
     for case in &cases {
         let (plain, armed) = rayon::join(
             || run_case(&setup, case, 0.0),
-            || run_case(&setup, case, args.arming_delay),
+            || run_case(&setup, case, arming),
         );
         let (plain, armed) = (plain?, armed?);
         stage_case(&mut files, &args.out.join(case.folder()), &plain)?;
@@ -111,7 +110,7 @@ pub fn run(args: CompareArgs) -> anyhow::Result<()> {
             armed: Summary::of(&armed, STARTUP_END),
         });
     }
-    let detection = detection_table(&results, args.arming_delay);
+    let detection = detection_table(&results, arming);
     let identification = identification_table(&results);
     let report = format!(
         "# Detectors compared (`detector compare`, `{}` model)\n\n\

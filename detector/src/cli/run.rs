@@ -54,7 +54,7 @@ pub struct RunArgs {
 }
 
 /// `--arming-delay SECONDS`: a finite number ≥ 0.
-fn arming_delay(text: &str) -> anyhow::Result<f64> {
+pub fn arming_delay(text: &str) -> anyhow::Result<f64> {
     match text.trim().parse::<f64>() {
         Ok(delay) if delay.is_finite() && delay >= 0.0 => Ok(delay),
         _ => anyhow::bail!("--arming-delay: must be a finite number of seconds ≥ 0, got `{text}`"),
