@@ -91,12 +91,8 @@ pub struct SweepArgs {
     pub print: String,
 }
 
-/// Runs `detector sweep`.
-pub fn run(args: SweepArgs) -> anyhow::Result<()> {
-    let mut scenario = Scenario::load(&args.scenario)?;
-    if let Some(seed) = args.seed {
-        scenario.sensor.seed = seed;
-    }
+/// The grid the flags ask for; dimensions without a flag take the `scenario`'s value.
+fn grid(args: &SweepArgs, scenario: &Scenario) -> anyhow::Result<Grid> {
     let thresholds = parse_reals("--thresholds", &args.thresholds, Bound::Positive)?;
     let estimators = parse_names(
         "--estimators",
@@ -117,7 +113,7 @@ pub fn run(args: SweepArgs) -> anyhow::Result<()> {
         Some(text) => parse_reals("--sample-rates", text, Bound::Positive)?,
         None => vec![scenario.sample_rate_hz],
     };
-    let grid = Grid {
+    Ok(Grid {
         thresholds,
         estimators,
         detectors,
@@ -125,7 +121,16 @@ pub fn run(args: SweepArgs) -> anyhow::Result<()> {
         sample_rates_hz,
         encoder_counts,
         noise_std,
-    };
+    })
+}
+
+/// Runs `detector sweep`.
+pub fn run(args: SweepArgs) -> anyhow::Result<()> {
+    let mut scenario = Scenario::load(&args.scenario)?;
+    if let Some(seed) = args.seed {
+        scenario.sensor.seed = seed;
+    }
+    let grid = grid(&args, &scenario)?;
     let setup = Setup::new(args.model.parse()?)?;
 
     let progress = if std::io::stderr().is_terminal() {
@@ -184,4 +189,47 @@ pub fn run(args: SweepArgs) -> anyhow::Result<()> {
         csv_path.display(),
         svg_path.display(),
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser as _;
+
+    fn args(extra: &[&str]) -> SweepArgs {
+        let cli = crate::cli::Cli::try_parse_from(["detector", "sweep"].iter().chain(extra))
+            .expect("valid flags");
+        match cli.command {
+            crate::cli::Command::Sweep(args) => args,
+            other => panic!("parsed as {other:?}"),
+        }
+    }
+
+    #[test]
+    fn the_default_grid_has_200_points_over_the_scenarios_sensor() {
+        let scenario = Scenario::load("ideal").unwrap();
+        let grid = grid(&args(&[]), &scenario).unwrap();
+        assert_eq!(grid.len(), 200);
+        assert_eq!(grid.thresholds.len(), 10);
+        assert_eq!(grid.detectors, [DetectorKind::Energy, DetectorKind::Combined]);
+        assert_eq!(grid.mass_scales, [0.9, 0.95, 1.0, 1.05, 1.1]);
+        assert_eq!(grid.noise_std, [scenario.sensor.noise_std]);
+        assert_eq!(grid.encoder_counts, [None]);
+        assert_eq!(grid.sample_rates_hz, [1000.0]);
+        // One simulated condition per estimator and mass scale.
+        assert_eq!(grid.conditions().len(), 10);
+    }
+
+    #[test]
+    fn flags_set_their_dimension() {
+        let scenario = Scenario::load("ideal").unwrap();
+        let grid = grid(
+            &args(&["--encoder-counts", "exact,2^18", "--sample-rates", "500:1000:2"]),
+            &scenario,
+        )
+        .unwrap();
+        assert_eq!(grid.encoder_counts, [None, Some(262_144)]);
+        assert_eq!(grid.sample_rates_hz, [500.0, 1000.0]);
+        assert_eq!(grid.len(), 800);
+    }
 }
