@@ -211,7 +211,10 @@ mod tests {
         let grid = grid(&args(&[]), &scenario).unwrap();
         assert_eq!(grid.len(), 200);
         assert_eq!(grid.thresholds.len(), 10);
-        assert_eq!(grid.detectors, [DetectorKind::Energy, DetectorKind::Combined]);
+        assert_eq!(
+            grid.detectors,
+            [DetectorKind::Energy, DetectorKind::Combined]
+        );
         assert_eq!(grid.mass_scales, [0.9, 0.95, 1.0, 1.05, 1.1]);
         assert_eq!(grid.noise_std, [scenario.sensor.noise_std]);
         assert_eq!(grid.encoder_counts, [None]);
@@ -224,7 +227,12 @@ mod tests {
     fn flags_set_their_dimension() {
         let scenario = Scenario::load("ideal").unwrap();
         let grid = grid(
-            &args(&["--encoder-counts", "exact,2^18", "--sample-rates", "500:1000:2"]),
+            &args(&[
+                "--encoder-counts",
+                "exact,2^18",
+                "--sample-rates",
+                "500:1000:2",
+            ]),
             &scenario,
         )
         .unwrap();
