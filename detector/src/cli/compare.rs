@@ -4,7 +4,7 @@
 use anyhow::Context as _;
 use detector::experiment::{ModelChoice, RunOutcome, Setup};
 use detector::report::compare::{Case, CaseResult, cases, detection_table, identification_table};
-use detector::report::{STARTUP_END, StagedFiles, Summary, plot, stage};
+use detector::report::{STARTUP_END, StagedFiles, Summary, stage, stage_detection_figures};
 use detector::scenario::Scenario;
 use std::path::{Path, PathBuf};
 
@@ -53,36 +53,7 @@ fn stage_case(files: &mut StagedFiles, dir: &Path, outcome: &RunOutcome<3>) -> a
         "{}, {}, {} detector",
         outcome.scenario, outcome.estimator, outcome.detector
     );
-    let detection = plot::detection_svg(
-        &title,
-        &outcome.rows,
-        &outcome.phases,
-        &outcome.detections.events,
-        outcome.threshold,
-        STARTUP_END,
-    )?;
-    stage(files, &dir.join("detection.svg"), detection.as_bytes())?;
-    let identification = &outcome.identification;
-    let force = plot::force_estimate_svg(
-        &title,
-        &outcome.rows,
-        &outcome.phases,
-        &identification.force,
-        Some(identification.force_compensated.as_slice()),
-        STARTUP_END,
-    )?;
-    stage(files, &dir.join("force.svg"), force.as_bytes())?;
-    if let Some(thresholds) = &outcome.momentum_thresholds {
-        let momentum = plot::momentum_residual_svg(
-            &title,
-            &outcome.rows,
-            &outcome.phases,
-            &outcome.detections.events,
-            thresholds,
-            STARTUP_END,
-        )?;
-        stage(files, &dir.join("momentum.svg"), momentum.as_bytes())?;
-    }
+    stage_detection_figures(files, dir, outcome, &title)?;
     Ok(())
 }
 

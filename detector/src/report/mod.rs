@@ -80,8 +80,21 @@ pub fn stage_run<const N: usize>(
         STARTUP_END,
     )?;
     stage(files, &dir.join("velocity_error.svg"), velocity.as_bytes())?;
+    stage_detection_figures(files, dir, outcome, &title)?;
+    Ok(summary)
+}
+
+/// Stages `detection.svg` (Figs. 4/5/8), `force.svg` (the estimated end-effector force against
+/// the applied one, also bias-compensated when the run compensates) and, when the run has
+/// momentum thresholds, `momentum.svg` (r against ±ρᵢ), each titled `title`.
+pub fn stage_detection_figures<const N: usize>(
+    files: &mut StagedFiles,
+    dir: &Path,
+    outcome: &RunOutcome<N>,
+    title: &str,
+) -> Result<(), ReportError> {
     let detection = plot::detection_svg(
-        &title,
+        title,
         &outcome.rows,
         &outcome.phases,
         &outcome.detections.events,
@@ -91,7 +104,7 @@ pub fn stage_run<const N: usize>(
     stage(files, &dir.join("detection.svg"), detection.as_bytes())?;
     let identification = &outcome.identification;
     let force = plot::force_estimate_svg(
-        &title,
+        title,
         &outcome.rows,
         &outcome.phases,
         &identification.force,
@@ -103,7 +116,7 @@ pub fn stage_run<const N: usize>(
     stage(files, &dir.join("force.svg"), force.as_bytes())?;
     if let Some(thresholds) = &outcome.momentum_thresholds {
         let momentum = plot::momentum_residual_svg(
-            &title,
+            title,
             &outcome.rows,
             &outcome.phases,
             &outcome.detections.events,
@@ -112,5 +125,5 @@ pub fn stage_run<const N: usize>(
         )?;
         stage(files, &dir.join("momentum.svg"), momentum.as_bytes())?;
     }
-    Ok(summary)
+    Ok(())
 }
