@@ -1,10 +1,13 @@
-//! One detector cycle per estimator (DESIGN §6) and whole runs of the paper's experiment.
+//! One detector cycle per estimator (DESIGN §6), one sample interval of the plant, and whole
+//! runs of the paper's experiment.
 //!
 //! Group `cycle`: ids `ESTIMATOR/MODEL`, one call of `DetectorCycle::step` (velocity estimate,
 //! M, C, g, T of the nominal model at (q, q̇̂), momentum residual, energy residual, controller
 //! eq. 24, observer input), with the generated model and the generic Newton–Euler path side by
-//! side. Group `simulation`: the 13 s `ideal` scenario at 1 kHz (13 001 cycles plus the RK4
-//! plant), ids `ESTIMATOR/MODEL`; 13 s of real time over this time is the speed-up.
+//! side. Group `plant`: one 1 ms sample interval of the true plant (`free`, `pushed`). Group
+//! `simulation`: the 13 s `ideal` scenario's closed loop at 1 kHz (13 001 cycles, the RK4
+//! plant, the recorded rows), ids `ESTIMATOR/MODEL`; 13 s of real time over this time is the
+//! speed-up. Group `run`: the same with the detection and identification that follow.
 
 use std::hint::black_box;
 
@@ -16,8 +19,9 @@ use detector::estimate::{Estimator, EstimatorKind, Measurement};
 use detector::experiment::{ModelChoice, Setup};
 use detector::residual::{EnergyResidual, MomentumResidual};
 use detector::scenario::Scenario;
+use detector::simulation::{AppliedForce, ForceSchedule, ForceShape, Plant, State};
 use detector::trajectory::JointReference;
-use dynamics::{DynamicsModel, Elbow3R, NewtonEuler, robots};
+use dynamics::{DynamicsModel, Elbow3R, MassScaled, NewtonEuler, robots};
 
 /// Consecutive samples fed to the cycle (a power of two, cycled through with a mask).
 const SAMPLES: usize = 1024;
@@ -95,24 +99,86 @@ fn cycle(c: &mut Criterion) {
     group.finish();
 }
 
+/// The 13 s `ideal` scenario, closed loop alone (group `simulation`) and the whole run with
+/// detection and identification (group `run`).
 fn simulation(c: &mut Criterion) {
     let scenario = Scenario::load("ideal").expect("built-in");
-    let mut group = c.benchmark_group("simulation");
-    group.sample_size(10);
-    for choice in [ModelChoice::Generated, ModelChoice::NewtonEuler] {
-        let setup = Setup::new(choice).expect("built-in arm");
-        for kind in [EstimatorKind::Observer, EstimatorKind::FiniteDifference] {
-            group.bench_function(BenchmarkId::new(kind.name(), choice.name()), |b| {
-                b.iter(|| {
-                    setup
-                        .run(black_box(&scenario), kind)
+    for name in ["simulation", "run"] {
+        let mut group = c.benchmark_group(name);
+        group.sample_size(10);
+        for choice in [ModelChoice::Generated, ModelChoice::NewtonEuler] {
+            let setup = Setup::new(choice).expect("built-in arm");
+            for kind in [EstimatorKind::Observer, EstimatorKind::FiniteDifference] {
+                let id = BenchmarkId::new(kind.name(), choice.name());
+                group.bench_function(id, |b| {
+                    b.iter(|| {
+                        let scenario = black_box(&scenario);
+                        if name == "simulation" {
+                            setup.simulate(scenario, kind).map(|rows| rows.len())
+                        } else {
+                            setup.run(scenario, kind).map(|outcome| outcome.rows.len())
+                        }
                         .expect("the scenario runs")
-                })
-            });
+                    })
+                });
+            }
         }
+        group.finish();
+    }
+}
+
+/// One sample interval of the true plant (`plant_substeps` RK4 steps of the +5 % plant, 4
+/// stages each) without and with a force acting, from states of the `ideal` run.
+fn plant(c: &mut Criterion) {
+    let scenario = Scenario::load("ideal").expect("built-in");
+    let setup = Setup::new(ModelChoice::Generated).expect("built-in arm");
+    let samples = samples(&setup, &scenario);
+    let timing = scenario.timing();
+    let model = MassScaled::new(Elbow3R, 1.05).expect("positive scale");
+    let push = |force: [f64; 3]| {
+        ForceSchedule::new(vec![AppliedForce {
+            name: "push".into(),
+            shape: ForceShape::Pulse,
+            start: 0.0,
+            end: 1.0,
+            force: Some(force),
+            rate: None,
+        }])
+        .expect("valid force")
+    };
+    let mut group = c.benchmark_group("plant");
+    for (label, forces) in [
+        ("free", push([0.0; 3])),
+        ("pushed", push([-30.0, 0.0, 0.0])),
+    ] {
+        let mut i = 0;
+        group.bench_function(label, |b| {
+            b.iter(|| {
+                i = (i + 1) & (SAMPLES - 1);
+                let (measurement, _) = &samples[i];
+                let mut plant = Plant::new(
+                    model.clone(),
+                    *setup.arm(),
+                    State {
+                        q: measurement.q,
+                        qd: measurement.qd_true,
+                    },
+                );
+                plant
+                    .advance(
+                        &forces,
+                        black_box(&[1.0, -2.0, 0.5]),
+                        0.5,
+                        0.5 + timing.dt(),
+                        timing.plant_substeps,
+                    )
+                    .expect("positive definite");
+                *plant.state()
+            })
+        });
     }
     group.finish();
 }
 
-criterion_group!(benches, cycle, simulation);
+criterion_group!(benches, cycle, plant, simulation);
 criterion_main!(benches);

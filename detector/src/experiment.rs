@@ -116,6 +116,157 @@ pub struct RunOutcome<const N: usize> {
     pub identification: Identification,
 }
 
+/// One scenario's closed loop (plant, encoders, detector cycle, desired motion), built once
+/// and simulated under any forces, encoders and collision detector.
+struct ClosedLoop<'a, M> {
+    scenario: &'a Scenario,
+    estimator: EstimatorKind,
+    model: &'a M,
+    plant_model: MassScaled<M>,
+    arm: ElbowArm,
+    k0: f64,
+    q0: [f64; 3],
+    reference: JointReference,
+    energy: EnergyResidual<3>,
+    momentum: MomentumResidual<3>,
+    controller: FeedbackLinearization<3>,
+    arming: Arming,
+}
+
+impl<'a, M: DynamicsModel<3> + Clone> ClosedLoop<'a, M> {
+    fn new(
+        scenario: &'a Scenario,
+        estimator: EstimatorKind,
+        model: &'a M,
+        arm: &ElbowArm,
+        k0: f64,
+    ) -> Result<Self, ExperimentError> {
+        let setup = |message: String| ExperimentError::Setup {
+            scenario: scenario.name.clone(),
+            message,
+        };
+        let branch = scenario.initial.branch;
+        let q0 = arm
+            .inverse(&scenario.initial.position, branch)
+            .map_err(|error| ExperimentError::InitialPosition {
+                scenario: scenario.name.clone(),
+                error,
+            })?;
+        Ok(ClosedLoop {
+            scenario,
+            estimator,
+            model,
+            plant_model: MassScaled::new(model.clone(), scenario.plant.mass_scale)
+                .map_err(|error| setup(error.to_string()))?,
+            arm: *arm,
+            k0,
+            q0,
+            // The loop maps the path to the joint space at every sample and stops with the
+            // time of the first point out of reach or too close to a singularity.
+            reference: JointReference::new(scenario.trajectory.clone(), *arm, branch),
+            energy: EnergyResidual::new(scenario.residual.k_sigma)
+                .map_err(|error| setup(error.to_string()))?,
+            momentum: MomentumResidual::new(scenario.residual.k_r)
+                .map_err(|error| setup(error.to_string()))?,
+            controller: FeedbackLinearization::new(scenario.controller.kp, scenario.controller.kd)
+                .map_err(|error| setup(error.to_string()))?,
+            arming: Arming::new(scenario.detection.arming_delay)
+                .map_err(|error| setup(error.to_string()))?,
+        })
+    }
+
+    fn setup_error(&self, message: String) -> ExperimentError {
+        ExperimentError::Setup {
+            scenario: self.scenario.name.clone(),
+            message,
+        }
+    }
+
+    /// One run from the initial state under `forces`, read by encoders as `sensor` describes,
+    /// with `detector`.
+    fn simulate(
+        &self,
+        forces: &ForceSchedule,
+        sensor: &SensorSection,
+        detector: Detector<3>,
+    ) -> Result<Vec<Row<3>>, ExperimentError> {
+        let scenario = self.scenario;
+        let mut plant = Plant::new(
+            self.plant_model.clone(),
+            self.arm,
+            State {
+                q: self.q0,
+                qd: scenario.initial.velocity,
+            },
+        );
+        let estimator = Estimator::new(self.estimator, self.k0)
+            .map_err(|error| self.setup_error(error.to_string()))?;
+        let mut cycle = DetectorCycle::new(
+            self.model.clone(),
+            estimator,
+            self.energy.clone(),
+            self.momentum.clone(),
+            self.controller,
+            scenario.detection.threshold,
+        )
+        .with_detector(detector, self.arming);
+        let mut encoders =
+            Encoders::new(sensor).map_err(|error| self.setup_error(error.to_string()))?;
+        let desired = |t: f64| {
+            self.reference.sample(t).map(|s| Reference {
+                q: s.q,
+                qd: s.qd,
+                qdd: s.qdd,
+            })
+        };
+        simulate_with_sensor(
+            &mut plant,
+            &mut cycle,
+            &mut encoders,
+            forces,
+            desired,
+            &scenario.timing(),
+        )
+        .map_err(|error| ExperimentError::Simulation {
+            scenario: scenario.name.clone(),
+            estimator: self.estimator,
+            error,
+        })
+    }
+
+    /// The paper's detector, Π(σ) of eq. 25 with the scenario's threshold ρ.
+    fn energy_detector(&self) -> Detector<3> {
+        Detector::Energy(EnergyThreshold {
+            threshold: self.scenario.detection.threshold,
+        })
+    }
+
+    fn forces(&self) -> Result<ForceSchedule, ExperimentError> {
+        self.scenario
+            .forces()
+            .map_err(|error| self.setup_error(error.to_string()))
+    }
+}
+
+/// Simulates `scenario`'s closed loop alone (the paper's Fig. 1: plant, encoders, detector
+/// cycle with the velocity estimator `estimator` and the energy detector Π(σ) of eq. 25), the
+/// other arguments as for [`run`]: the rows [`run`] records for a scenario with the energy
+/// detector, without the calibration, detection and identification that follow.
+pub fn simulate<M: DynamicsModel<3> + Clone>(
+    scenario: &Scenario,
+    estimator: EstimatorKind,
+    model: &M,
+    arm: &ElbowArm,
+    k0: f64,
+) -> Result<Vec<Row<3>>, ExperimentError> {
+    let closed_loop = ClosedLoop::new(scenario, estimator, model, arm, k0)?;
+    closed_loop.simulate(
+        &closed_loop.forces()?,
+        &scenario.sensor,
+        closed_loop.energy_detector(),
+    )
+}
+
 /// Runs `scenario` with the velocity estimator `estimator`, the nominal dynamics `model`
 /// (named `model_name` in reports) for the controller, observer and residuals, the same model
 /// scaled by the scenario's mass scale as the plant, the elbow kinematics `arm`, and the
@@ -129,104 +280,34 @@ pub fn run<M: DynamicsModel<3> + Clone>(
     arm: &ElbowArm,
     k0: f64,
 ) -> Result<RunOutcome<3>, ExperimentError> {
-    let name = &scenario.name;
-    let setup = |message: String| ExperimentError::Setup {
-        scenario: name.clone(),
-        message,
-    };
-    let branch = scenario.initial.branch;
-    let q0 = arm
-        .inverse(&scenario.initial.position, branch)
-        .map_err(|error| ExperimentError::InitialPosition {
-            scenario: name.clone(),
-            error,
-        })?;
-    // The loop maps the path to the joint space at every sample and stops with the time of
-    // the first point out of reach or too close to a singularity.
-    let reference = JointReference::new(scenario.trajectory.clone(), *arm, branch);
-    let forces = scenario
-        .forces()
-        .map_err(|error| setup(error.to_string()))?;
-    let plant_model = MassScaled::new(model.clone(), scenario.plant.mass_scale)
-        .map_err(|error| setup(error.to_string()))?;
-    let energy =
-        EnergyResidual::new(scenario.residual.k_sigma).map_err(|error| setup(error.to_string()))?;
-    let momentum =
-        MomentumResidual::new(scenario.residual.k_r).map_err(|error| setup(error.to_string()))?;
-    let controller = FeedbackLinearization::new(scenario.controller.kp, scenario.controller.kd)
-        .map_err(|error| setup(error.to_string()))?;
+    let closed_loop = ClosedLoop::new(scenario, estimator, model, arm, k0)?;
+    let forces = closed_loop.forces()?;
     let detection = &scenario.detection;
     let threshold = detection.threshold;
-    let arming = Arming::new(detection.arming_delay).map_err(|error| setup(error.to_string()))?;
-    let cycle = |estimator| {
-        DetectorCycle::new(
-            model.clone(),
-            estimator,
-            energy.clone(),
-            momentum.clone(),
-            controller,
-            threshold,
-        )
-    };
-    let desired = |t: f64| {
-        reference.sample(t).map(|s| Reference {
-            q: s.q,
-            qd: s.qd,
-            qdd: s.qdd,
-        })
-    };
-    let timing = scenario.timing();
-    // One run from the initial state under `forces`, read by encoders as `sensor` describes,
-    // with `detector`.
-    let simulate_with = |forces: &ForceSchedule, sensor: &SensorSection, detector: Detector<3>| {
-        let mut plant = Plant::new(
-            plant_model.clone(),
-            *arm,
-            State {
-                q: q0,
-                qd: scenario.initial.velocity,
-            },
-        );
-        let chosen = Estimator::new(estimator, k0).map_err(|error| setup(error.to_string()))?;
-        let mut cycle = cycle(chosen).with_detector(detector, arming);
-        let mut encoders = Encoders::new(sensor).map_err(|error| setup(error.to_string()))?;
-        simulate_with_sensor(
-            &mut plant,
-            &mut cycle,
-            &mut encoders,
-            forces,
-            &desired,
-            &timing,
-        )
-        .map_err(|error| ExperimentError::Simulation {
-            scenario: name.clone(),
-            estimator,
-            error,
-        })
-    };
-    let paper_detector = Detector::Energy(EnergyThreshold { threshold });
+    let paper_detector = closed_loop.energy_detector();
     let needs_thresholds = detection.detector.uses_momentum();
     let (momentum_thresholds, momentum_calibration) = match detection.momentum_thresholds {
         Some(thresholds) => (Some(thresholds), None),
         None if !needs_thresholds => (None, None),
         None => {
             let calibration = detection.calibration();
-            let no_forces = ForceSchedule::new(Vec::new()).map_err(|e| setup(e.to_string()))?;
+            let no_forces = ForceSchedule::new(Vec::new())
+                .map_err(|error| closed_loop.setup_error(error.to_string()))?;
             let other_noise = SensorSection {
                 seed: scenario.sensor.seed.wrapping_add(1),
                 ..scenario.sensor
             };
-            let force_free = simulate_with(&no_forces, &other_noise, paper_detector)?;
+            let force_free = closed_loop.simulate(&no_forces, &other_noise, paper_detector)?;
             let samples = force_free.iter().map(|row| (row.t, &row.r));
             (Some(calibration.thresholds(samples)), Some(calibration))
         }
     };
     let detector = match momentum_thresholds {
         Some(thresholds) => Detector::new(detection.detector, threshold, thresholds)
-            .map_err(|error| setup(format!("`detection`: {error}")))?,
+            .map_err(|error| closed_loop.setup_error(format!("`detection`: {error}")))?,
         None => paper_detector,
     };
-    let rows = simulate_with(&forces, &scenario.sensor, detector)?;
+    let rows = closed_loop.simulate(&forces, &scenario.sensor, detector)?;
     let phases = scenario.phases();
     let grace_gain = detection
         .detector
@@ -248,7 +329,7 @@ pub fn run<M: DynamicsModel<3> + Clone>(
         baseline_lookback,
     );
     Ok(RunOutcome {
-        scenario: name.clone(),
+        scenario: scenario.name.clone(),
         estimator,
         model: model_name.to_owned(),
         threshold,
@@ -393,22 +474,36 @@ impl Setup {
         scenario: &Scenario,
         estimator: EstimatorKind,
     ) -> Result<RunOutcome<3>, ExperimentError> {
-        let k0 = self.k0(scenario).map_err(|error| ExperimentError::Setup {
+        let k0 = self.scenario_k0(scenario)?;
+        let name = self.model_name();
+        match &self.nominal {
+            Nominal::Generated(model) => run(scenario, estimator, model, name, &self.arm, k0),
+            Nominal::NewtonEuler(model) => {
+                run(scenario, estimator, model.as_ref(), name, &self.arm, k0)
+            }
+        }
+    }
+
+    /// Simulates the closed loop of `scenario` with `estimator` alone (see [`simulate`]).
+    pub fn simulate(
+        &self,
+        scenario: &Scenario,
+        estimator: EstimatorKind,
+    ) -> Result<Vec<Row<3>>, ExperimentError> {
+        let k0 = self.scenario_k0(scenario)?;
+        match &self.nominal {
+            Nominal::Generated(model) => simulate(scenario, estimator, model, &self.arm, k0),
+            Nominal::NewtonEuler(model) => {
+                simulate(scenario, estimator, model.as_ref(), &self.arm, k0)
+            }
+        }
+    }
+
+    /// [`Setup::k0`] as an error of the run.
+    fn scenario_k0(&self, scenario: &Scenario) -> Result<f64, ExperimentError> {
+        self.k0(scenario).map_err(|error| ExperimentError::Setup {
             scenario: scenario.name.clone(),
             message: format!("observer gain: {error}"),
-        })?;
-        match &self.nominal {
-            Nominal::Generated(model) => {
-                run(scenario, estimator, model, self.model_name(), &self.arm, k0)
-            }
-            Nominal::NewtonEuler(model) => run(
-                scenario,
-                estimator,
-                model.as_ref(),
-                self.model_name(),
-                &self.arm,
-                k0,
-            ),
-        }
+        })
     }
 }

@@ -22,7 +22,7 @@
 
 use crate::collision::MomentumThresholds;
 use crate::detection::Detections;
-use crate::kinematics::ElbowArm;
+use crate::kinematics::{Configuration, ElbowArm};
 use crate::linalg::{cholesky_solve, mat_vec, norm};
 use crate::simulation::{AppliedForce, Row};
 use serde::Serialize;
@@ -33,24 +33,62 @@ pub const DAMPING_REGION: f64 = 0.04;
 /// Damping λ at a singularity [m/rad].
 pub const MAX_DAMPING: f64 = 0.04;
 
-/// The end-effector force f̂ [N] (base frame) whose joint torque Jᵀ(q) f̂ best explains `tau`
-/// [N·m] at joint angles `q` [rad]: (Jᵀ)⁺ τ, damped near singularities (module docs).
-pub fn force_estimate(arm: &ElbowArm, q: &[f64; 3], tau: &[f64; 3]) -> [f64; 3] {
-    let j = arm.jacobian(q);
-    let smallest = arm.singular_values(q)[2];
-    let damping2 = if smallest >= DAMPING_REGION {
-        0.0
-    } else {
-        (1.0 - (smallest / DAMPING_REGION).powi(2)) * MAX_DAMPING * MAX_DAMPING
-    };
-    let mut jjt: [[f64; 3]; 3] =
-        std::array::from_fn(|a| std::array::from_fn(|b| (0..3).map(|k| j[a][k] * j[b][k]).sum()));
-    for (i, row) in jjt.iter_mut().enumerate() {
-        row[i] += damping2;
+/// The least-squares map τ ↦ f̂ = (J Jᵀ + λ² I)⁻¹ J τ of one configuration (module docs):
+/// built once, it turns any number of joint torques [N·m] into end-effector forces [N].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ForceMap {
+    /// Outside the damping region λ = 0 and the map is J⁻ᵀ, solved by the block structure of J.
+    Exact(Configuration),
+    /// Inside it, the damped normal equations.
+    Damped {
+        /// J(q) [m/rad].
+        jacobian: [[f64; 3]; 3],
+        /// J Jᵀ + λ² I [m²/rad²].
+        damped_gram: [[f64; 3]; 3],
+    },
+}
+
+impl ForceMap {
+    /// The map at joint angles `q` [rad].
+    pub fn at(arm: &ElbowArm, q: &[f64; 3]) -> ForceMap {
+        let configuration = arm.configuration(q);
+        let smallest = configuration.singular_values()[2];
+        if smallest >= DAMPING_REGION {
+            return ForceMap::Exact(configuration);
+        }
+        let damping2 = (1.0 - (smallest / DAMPING_REGION).powi(2)) * MAX_DAMPING * MAX_DAMPING;
+        let j = configuration.jacobian();
+        let mut damped_gram: [[f64; 3]; 3] = std::array::from_fn(|a| {
+            std::array::from_fn(|b| (0..3).map(|k| j[a][k] * j[b][k]).sum())
+        });
+        for (i, row) in damped_gram.iter_mut().enumerate() {
+            row[i] += damping2;
+        }
+        ForceMap::Damped {
+            jacobian: j,
+            damped_gram,
+        }
     }
-    // J Jᵀ + λ²I is positive definite unless J is exactly singular with λ = 0, which the
-    // damping rules out; a failed factorization (non-finite input) gives no estimate.
-    cholesky_solve(&jjt, &mat_vec(&j, tau)).unwrap_or([f64::NAN; 3])
+
+    /// The end-effector force f̂ [N] (base frame) whose joint torque Jᵀ f̂ best explains `tau`
+    /// [N·m]: (Jᵀ)⁺ τ, damped near singularities.
+    pub fn apply(&self, tau: &[f64; 3]) -> [f64; 3] {
+        match self {
+            ForceMap::Exact(configuration) => configuration.solve_jacobian_transpose(tau),
+            // J Jᵀ + λ²I is positive definite: λ > 0 wherever J is close to singular. A failed
+            // factorization (non-finite input) gives no estimate.
+            ForceMap::Damped {
+                jacobian,
+                damped_gram,
+            } => cholesky_solve(damped_gram, &mat_vec(jacobian, tau)).unwrap_or([f64::NAN; 3]),
+        }
+    }
+}
+
+/// The end-effector force f̂ [N] (base frame) whose joint torque Jᵀ(q) f̂ best explains `tau`
+/// [N·m] at joint angles `q` [rad]: [`ForceMap::apply`] of [`ForceMap::at`] `q`.
+pub fn force_estimate(arm: &ElbowArm, q: &[f64; 3], tau: &[f64; 3]) -> [f64; 3] {
+    ForceMap::at(arm, q).apply(tau)
 }
 
 /// What isolation and identification found for one event.
@@ -153,9 +191,15 @@ pub fn identify(
     let baseline = baselines(rows, detections, (lookback / dt).round() as usize);
     let estimate =
         |k: usize, r0: &[f64; 3]| force_estimate(arm, &rows[k].q, &minus(&rows[k].r, r0));
-    let force: Vec<[f64; 3]> = (0..rows.len()).map(|k| estimate(k, &[0.0; 3])).collect();
-    let force_compensated: Vec<[f64; 3]> =
-        (0..rows.len()).map(|k| estimate(k, &baseline[k])).collect();
+    // f̂ at every sample, as r is and bias-compensated, from one map per sample.
+    let (force, force_compensated): (Vec<[f64; 3]>, Vec<[f64; 3]>) = rows
+        .iter()
+        .zip(&baseline)
+        .map(|(row, r0)| {
+            let map = ForceMap::at(arm, &row.q);
+            (map.apply(&row.r), map.apply(&minus(&row.r, r0)))
+        })
+        .unzip();
     let events = detections
         .events
         .iter()

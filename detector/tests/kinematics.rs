@@ -270,6 +270,29 @@ fn solve_jacobian_inverts_the_jacobian() {
 }
 
 #[test]
+fn configuration_solves_with_the_jacobian_transpose() {
+    let mut rng = ChaCha8Rng::seed_from_u64(9);
+    for (_, arm) in arms() {
+        for _ in 0..500 {
+            let q = random_q(&mut rng);
+            if arm.inverse_condition(&q) < 1e-3 {
+                continue;
+            }
+            let configuration = arm.configuration(&q);
+            assert_eq!(configuration.jacobian(), arm.jacobian(&q));
+            assert_eq!(configuration.singular_values(), arm.singular_values(&q));
+            let b: [f64; 3] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
+            let x = configuration.solve_jacobian_transpose(&b);
+            let j = arm.jacobian(&q);
+            for column in 0..3 {
+                let jtx: f64 = (0..3).map(|k| j[k][column] * x[k]).sum();
+                assert_relative_eq!(jtx, b[column], epsilon = 1e-9);
+            }
+        }
+    }
+}
+
+#[test]
 fn singular_configurations_are_errors() {
     let arm = ElbowArm::from_description(&table1()).unwrap();
     // Stretched elbow (q3 = 0), folded elbow (q3 = π), tip on the axis of joint 1.

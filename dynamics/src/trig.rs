@@ -1,5 +1,5 @@
-//! A fast `sin_cos` for the generated models: one shared range reduction, two minimax
-//! polynomials, no branches on the quadrant.
+//! A fast `sin_cos` for the generated models and the kinematics: one shared range reduction,
+//! two minimax polynomials, no branches on the quadrant; one, two or four angles per call.
 //!
 //! Two calls of `std`'s `sin_cos` cost about as much as the rest of a generated `mcgt`, so the
 //! generated code calls this one instead. It is fdlibm's algorithm (FreeBSD `e_rem_pio2.c`,
@@ -52,6 +52,13 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 /// through the same operations side by side, which the compiler packs into SIMD lanes.
 #[inline(always)]
 pub fn sin_cos2(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
+    sin_cos_lanes(x)
+}
+
+/// `(sin, cos)` of four angles [rad], lane by lane, within 1 ulp: as [`sin_cos2`], with the
+/// latency of one call for all four.
+#[inline(always)]
+pub fn sin_cos4(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
     sin_cos_lanes(x)
 }
 
@@ -155,6 +162,11 @@ mod tests {
         assert!(
             ulps(c, c_ref) <= 1,
             "sin_cos2: cos({x:e}) = {c:e}, std {c_ref:e}"
+        );
+        let ([_, _, s, _], [_, _, c, _]) = sin_cos4([0.5, -1.0, x, 2.0]);
+        assert!(
+            ulps(s, s_ref) <= 1 && ulps(c, c_ref) <= 1,
+            "sin_cos4: sin_cos({x:e}) = ({s:e}, {c:e}), std ({s_ref:e}, {c_ref:e})"
         );
     }
 

@@ -1,6 +1,7 @@
 //! The elbow arm's geometry, taken from a robot description, and its forward kinematics.
 
 use dynamics::description::{Angle, JointKind, RobotDescription};
+use dynamics::trig::sin_cos4;
 
 use super::KinematicsError;
 
@@ -29,6 +30,7 @@ pub struct ElbowArm {
 }
 
 /// Trigonometry of one configuration shared by the kinematic functions.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct Trig {
     pub(super) s1: f64,
     pub(super) c1: f64,
@@ -109,12 +111,12 @@ impl ElbowArm {
     }
 
     pub(super) fn trig(&self, q: &[f64; 3]) -> Trig {
-        let (s1, c1) = (q[0] + self.offsets[0]).sin_cos();
+        // The fast sin/cos of the generated models, four angles in one call (within 1 ulp of
+        // `std`): the kinematics run several times per sample in a simulation.
         let theta2 = q[1] + self.offsets[1];
         let theta3 = q[2] + self.offsets[2];
-        let (s2, c2) = theta2.sin_cos();
-        let s3 = theta3.sin();
-        let (s23, c23) = (theta2 + theta3).sin_cos();
+        let ([s1, s2, s3, s23], [c1, c2, _, c23]) =
+            sin_cos4([q[0] + self.offsets[0], theta2, theta3, theta2 + theta3]);
         Trig {
             s1,
             c1,

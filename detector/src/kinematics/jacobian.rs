@@ -32,11 +32,16 @@ impl ElbowArm {
     /// Singular values of the Jacobian at `q` [rad], largest first [m/rad]: |u| and those of
     /// the planar block P.
     pub fn singular_values(&self, q: &[f64; 3]) -> [f64; 3] {
-        let t = self.trig(q);
-        let (p_max, p_min) = self.planar_singular_values(&t);
-        let mut values = [t.u.abs(), p_max, p_min];
-        values.sort_by(|a, b| b.total_cmp(a));
-        values
+        self.singular_values_at(&self.trig(q))
+    }
+
+    /// The configuration `q` [rad] with its trigonometry evaluated once, for several
+    /// Jacobian computations at the same joint angles.
+    pub fn configuration(&self, q: &[f64; 3]) -> Configuration {
+        Configuration {
+            arm: *self,
+            trig: self.trig(q),
+        }
     }
 
     /// Solves J(q) x = b for x, e.g. joint velocities [rad/s] from an end-effector velocity
@@ -107,6 +112,13 @@ impl ElbowArm {
         u.min(p_min) / largest
     }
 
+    fn singular_values_at(&self, t: &Trig) -> [f64; 3] {
+        let (p_max, p_min) = self.planar_singular_values(t);
+        let mut values = [t.u.abs(), p_max, p_min];
+        values.sort_by(|a, b| b.total_cmp(a));
+        values
+    }
+
     /// Largest and smallest singular values of the planar block P [m/rad].
     fn planar_singular_values(&self, t: &Trig) -> (f64, f64) {
         let frobenius2 = t.u * t.u + t.v * t.v + self.a3 * self.a3;
@@ -138,6 +150,17 @@ impl ElbowArm {
         Ok(())
     }
 
+    /// J⁻ᵀ b through the block structure; `t` must be non-singular. With f = f_φ e_φ + f_r e_r +
+    /// f_z e_z, Jᵀ f = (u f_φ, Pᵀ (f_r, f_z)).
+    fn solve_transpose_at(&self, t: &Trig, b: &[f64; 3]) -> [f64; 3] {
+        let sigma = self.twist_sign;
+        let det = sigma * self.a2 * self.a3 * t.s3;
+        let f_phi = b[0] / t.u;
+        let f_r = sigma * (self.a3 * t.c23 * b[1] - t.u * b[2]) / det;
+        let f_z = (self.a3 * t.s23 * b[1] - t.v * b[2]) / det;
+        [-t.s1 * f_phi + t.c1 * f_r, t.c1 * f_phi + t.s1 * f_r, f_z]
+    }
+
     /// J⁻¹ b through the block structure; `t` must be non-singular.
     pub(super) fn solve_at(&self, t: &Trig, b: &[f64; 3]) -> [f64; 3] {
         let sigma = self.twist_sign;
@@ -150,5 +173,32 @@ impl ElbowArm {
             (sigma * self.a3 * t.c23 * b_r + self.a3 * t.s23 * b_z) / det,
             (-sigma * t.u * b_r - t.v * b_z) / det,
         ]
+    }
+}
+
+/// One configuration of the arm with its trigonometry evaluated once
+/// ([`ElbowArm::configuration`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Configuration {
+    arm: ElbowArm,
+    trig: Trig,
+}
+
+impl Configuration {
+    /// Position Jacobian J [m/rad] in the base frame ([`ElbowArm::jacobian`]).
+    pub fn jacobian(&self) -> [[f64; 3]; 3] {
+        self.arm.jacobian_at(&self.trig)
+    }
+
+    /// Singular values of J [m/rad], largest first ([`ElbowArm::singular_values`]).
+    pub fn singular_values(&self) -> [f64; 3] {
+        self.arm.singular_values_at(&self.trig)
+    }
+
+    /// The solution x of Jᵀ x = b, e.g. the end-effector force [N] (base frame) of the joint
+    /// torque `b` [N·m], by the block structure of J. Non-finite at a singularity (smallest
+    /// singular value 0); check [`Configuration::singular_values`] first.
+    pub fn solve_jacobian_transpose(&self, b: &[f64; 3]) -> [f64; 3] {
+        self.arm.solve_transpose_at(&self.trig, b)
     }
 }

@@ -12,6 +12,7 @@ mod jacobian;
 
 pub use elbow::ElbowArm;
 pub use inverse::{Branch, Elbow, Shoulder};
+pub use jacobian::Configuration;
 
 /// A joint position, velocity and acceleration at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]

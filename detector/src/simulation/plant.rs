@@ -77,10 +77,10 @@ impl<P: DynamicsModel<N>, K: ContactPoint<N>, const N: usize> Plant<P, K, N> {
         tau_m: &[f64; N],
         f: &[f64; 3],
     ) -> Result<[f64; N], NotPositiveDefinite> {
+        let tau_ext = self.contact.joint_torque(&state.q, f);
         // One fused evaluation (the kinetic energy it also returns is not needed here).
         let terms = self.model.mcgt(&state.q, &state.qd);
         let coriolis = mat_vec(&terms.c, &state.qd);
-        let tau_ext = self.contact.joint_torque(&state.q, f);
         let rhs: [f64; N] =
             std::array::from_fn(|i| tau_m[i] + tau_ext[i] - coriolis[i] - terms.g[i]);
         cholesky_solve(&terms.m, &rhs)
