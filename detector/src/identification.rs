@@ -160,10 +160,11 @@ fn minus(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
 /// not zero; `None` when there are none.
 fn force_error(rows: &[Row<3>], estimates: &[[f64; 3]], force: &AppliedForce) -> Option<f64> {
     let middle = 0.5 * (force.start + force.end);
-    let (sum, count) = rows
+    let window = sample_at(rows, middle)..sample_at(rows, force.end);
+    let (sum, count) = rows[window.clone()]
         .iter()
-        .zip(estimates)
-        .filter(|(row, _)| middle <= row.t && row.t < force.end && norm(&row.f_ext) > 0.0)
+        .zip(&estimates[window])
+        .filter(|(row, _)| norm(&row.f_ext) > 0.0)
         .fold((0.0, 0usize), |(sum, count), (row, estimate)| {
             let error = norm(&minus(estimate, &row.f_ext)) / norm(&row.f_ext);
             (sum + error, count + 1)
