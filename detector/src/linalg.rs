@@ -25,8 +25,8 @@ pub fn cholesky_solve<const N: usize>(
     let mut inverse_d = [0.0; N];
     for j in 0..N {
         let pivot = a[j][j] - dot_prefix(&l[j], &scaled[j], j);
-        // Positive and finite, as two floating-point comparisons that a NaN fails.
-        if !(pivot > 0.0 && pivot < f64::INFINITY) {
+        // A NaN pivot is not finite, so it is rejected too.
+        if !pivot.is_finite() || pivot <= 0.0 {
             return Err(NotPositiveDefinite {
                 pivot: j,
                 value: pivot,
