@@ -122,10 +122,32 @@ pub struct Identification {
     pub events: Vec<EventIdentification>,
     /// One per push of the run, in the same order.
     pub pushes: Vec<PushIdentification>,
-    /// f̂ [N] at every sample, from r as it is.
-    pub force: Vec<[f64; 3]>,
-    /// f̂ [N] at every sample with bias compensation.
-    pub force_compensated: Vec<[f64; 3]>,
+    /// The latched baseline r₀ [N·m] at every sample, whether or not the events use it.
+    pub baseline: Vec<[f64; 3]>,
+    /// The kinematics f̂ is computed with.
+    arm: ElbowArm,
+}
+
+impl Identification {
+    /// f̂ [N] at every sample of `rows` (the rows identified), from r as it is or, with
+    /// `compensated`, from r − r₀: what the force figure plots. Computed on demand, since a
+    /// run scores its pushes on their own samples only.
+    pub fn force_series(&self, rows: &[Row<3>], compensated: bool) -> Vec<[f64; 3]> {
+        rows.iter()
+            .zip(&self.baseline)
+            .map(|(row, r0)| force_at(&self.arm, row, r0, compensated))
+            .collect()
+    }
+}
+
+/// f̂ at `row` from r, or from r − `r0` when `compensated`.
+fn force_at(arm: &ElbowArm, row: &Row<3>, r0: &[f64; 3], compensated: bool) -> [f64; 3] {
+    let r = if compensated {
+        minus(&row.r, r0)
+    } else {
+        row.r
+    };
+    force_estimate(arm, &row.q, &r)
 }
 
 /// The latched baseline r₀ at every sample: zero before the first event; at the start of an
@@ -157,16 +179,23 @@ fn minus(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
 }
 
 /// Mean of ‖f̂ − f‖/‖f‖ over the samples of the second half of `force`'s interval where it is
-/// not zero; `None` when there are none.
-fn force_error(rows: &[Row<3>], estimates: &[[f64; 3]], force: &AppliedForce) -> Option<f64> {
+/// not zero, f̂ from r or (`compensated`) from r − `baseline`; `None` when there are none.
+fn force_error(
+    rows: &[Row<3>],
+    baseline: &[[f64; 3]],
+    arm: &ElbowArm,
+    compensated: bool,
+    force: &AppliedForce,
+) -> Option<f64> {
     let middle = 0.5 * (force.start + force.end);
     let window = sample_at(rows, middle)..sample_at(rows, force.end);
     let (sum, count) = rows[window.clone()]
         .iter()
-        .zip(&estimates[window])
+        .zip(&baseline[window])
         .filter(|(row, _)| norm(&row.f_ext) > 0.0)
-        .fold((0.0, 0usize), |(sum, count), (row, estimate)| {
-            let error = norm(&minus(estimate, &row.f_ext)) / norm(&row.f_ext);
+        .fold((0.0, 0usize), |(sum, count), (row, r0)| {
+            let estimate = force_at(arm, row, r0, compensated);
+            let error = norm(&minus(&estimate, &row.f_ext)) / norm(&row.f_ext);
             (sum + error, count + 1)
         });
     (count > 0).then(|| sum / count as f64)
@@ -192,15 +221,6 @@ pub fn identify(
     let baseline = baselines(rows, detections, (lookback / dt).round() as usize);
     let estimate =
         |k: usize, r0: &[f64; 3]| force_estimate(arm, &rows[k].q, &minus(&rows[k].r, r0));
-    // f̂ at every sample, as r is and bias-compensated, from one map per sample.
-    let (force, force_compensated): (Vec<[f64; 3]>, Vec<[f64; 3]>) = rows
-        .iter()
-        .zip(&baseline)
-        .map(|(row, r0)| {
-            let map = ForceMap::at(arm, &row.q);
-            (map.apply(&row.r), map.apply(&minus(&row.r, r0)))
-        })
-        .unzip();
     let events = detections
         .events
         .iter()
@@ -236,10 +256,10 @@ pub fn identify(
         .iter()
         .zip(&detections.pushes)
         .map(|(applied, push)| PushIdentification {
-            force_error: force_error(rows, &force, applied),
+            force_error: force_error(rows, &baseline, arm, false, applied),
             force_error_compensated: push
                 .detected
-                .then(|| force_error(rows, &force_compensated, applied))
+                .then(|| force_error(rows, &baseline, arm, true, applied))
                 .flatten(),
         })
         .collect();
@@ -247,8 +267,8 @@ pub fn identify(
         bias_compensation,
         events,
         pushes,
-        force,
-        force_compensated,
+        baseline,
+        arm: *arm,
     }
 }
 

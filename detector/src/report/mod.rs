@@ -54,10 +54,10 @@ pub fn stage(files: &mut StagedFiles, path: &Path, contents: &[u8]) -> Result<()
 /// (Fig. 3 for this run), `detection.svg` (Figs. 4/5/8), `force.svg` (the estimated
 /// end-effector force against the applied one) and, when the run has momentum thresholds,
 /// `momentum.svg` (r against ±ρᵢ). Returns the summary.
-pub fn stage_run<const N: usize>(
+pub fn stage_run(
     files: &mut StagedFiles,
     dir: &Path,
-    outcome: &RunOutcome<N>,
+    outcome: &RunOutcome<3>,
 ) -> Result<Summary, ReportError> {
     let summary = Summary::of(outcome, STARTUP_END);
     let title = format!("{}, {}", outcome.scenario, outcome.estimator);
@@ -87,10 +87,10 @@ pub fn stage_run<const N: usize>(
 /// Stages `detection.svg` (Figs. 4/5/8), `force.svg` (the estimated end-effector force against
 /// the applied one, also bias-compensated when the run compensates) and, when the run has
 /// momentum thresholds, `momentum.svg` (r against ±ρᵢ), each titled `title`.
-pub fn stage_detection_figures<const N: usize>(
+pub fn stage_detection_figures(
     files: &mut StagedFiles,
     dir: &Path,
-    outcome: &RunOutcome<N>,
+    outcome: &RunOutcome<3>,
     title: &str,
 ) -> Result<(), ReportError> {
     let detection = plot::detection_svg(
@@ -107,10 +107,11 @@ pub fn stage_detection_figures<const N: usize>(
         title,
         &outcome.rows,
         &outcome.phases,
-        &identification.force,
+        &identification.force_series(&outcome.rows, false),
         identification
             .bias_compensation
-            .then_some(identification.force_compensated.as_slice()),
+            .then(|| identification.force_series(&outcome.rows, true))
+            .as_deref(),
         STARTUP_END,
     )?;
     stage(files, &dir.join("force.svg"), force.as_bytes())?;
