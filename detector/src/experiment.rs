@@ -212,11 +212,17 @@ impl<'a, M: DynamicsModel<3> + Clone> ClosedLoop<'a, M> {
         .with_detector(detector, self.arming);
         let mut encoders =
             Encoders::new(sensor).map_err(|error| self.setup_error(error.to_string()))?;
+        // Each q_d taken within π of the previous one (of q(0) first): continuous where a
+        // joint of the path crosses ±π.
+        let mut previous = self.q0;
         let desired = |t: f64| {
-            self.reference.sample(t).map(|s| Reference {
-                q: s.q,
-                qd: s.qd,
-                qdd: s.qdd,
+            self.reference.sample_near(t, &previous).map(|s| {
+                previous = s.q;
+                Reference {
+                    q: s.q,
+                    qd: s.qd,
+                    qdd: s.qdd,
+                }
             })
         };
         simulate_with_sensor(

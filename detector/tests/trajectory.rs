@@ -370,3 +370,84 @@ fn the_built_in_scenarios_hold_the_paper_path() {
         assert_eq!(path, paper_path(), "{file}");
     }
 }
+
+/// An arc about the base's z axis behind the arm, on which q₁ (the azimuth) crosses ±π.
+fn arc_behind() -> Path {
+    Path::new(
+        [-0.6, 0.2, 0.7],
+        vec![Segment::arc([0.0, 0.0, 0.7], [0.0, 0.0, 1.0], 0.6, 1.0)],
+    )
+    .unwrap()
+}
+
+#[test]
+fn sample_near_keeps_the_desired_angles_continuous_across_pi() {
+    let reference = JointReference::new(arc_behind(), arm(), FRONT_UP);
+    let step = 1e-3;
+    let mut previous = reference.sample(0.0).unwrap().q;
+    let first = previous;
+    let mut wrapped_jump = 0.0f64;
+    for k in 1..=1000 {
+        let t = k as f64 * step;
+        let near = reference.sample_near(t, &previous).unwrap().q;
+        let wrapped = reference.sample(t).unwrap().q;
+        let last_wrapped = reference.sample(t - step).unwrap().q;
+        wrapped_jump = wrapped_jump.max((wrapped[0] - last_wrapped[0]).abs());
+        for i in 0..3 {
+            assert!(
+                (near[i] - previous[i]).abs() < 0.01,
+                "q{} jumps at t = {t}",
+                i + 1
+            );
+            assert_relative_eq!(angle_difference(near[i], wrapped[i]), 0.0, epsilon = 1e-12);
+        }
+        previous = near;
+    }
+    // The stateless samples jump by 2π where the continuous ones cross π.
+    assert!(wrapped_jump > 6.0, "largest wrapped step {wrapped_jump}");
+    assert!(previous[0] > PI);
+    assert_relative_eq!(previous[0] - first[0], 0.6, epsilon = 1e-9);
+}
+
+fn angle_difference(a: f64, b: f64) -> f64 {
+    detector::kinematics::wrap_angle(a - b)
+}
+
+#[test]
+fn a_run_tracks_a_path_on_which_a_joint_crosses_pi() {
+    use detector::estimate::EstimatorKind;
+    use detector::experiment::{ModelChoice, Setup};
+    use detector::scenario::{BUILTIN, Scenario};
+    let ideal = BUILTIN[0].1;
+    let head = &ideal[..ideal.find("[initial]").unwrap()];
+    let text = format!(
+        "{}\n{}",
+        head.replacen("duration = 13.0", "duration = 1.5", 1),
+        r#"[initial]
+position = [-0.6, 0.2, 0.7]
+branch = { shoulder = "front", elbow = "up" }
+velocity = [0.0, 0.0, 0.0]
+
+[trajectory]
+start = [-0.6, 0.2, 0.7]
+
+[[trajectory.segment]]
+kind = "arc"
+center = [0.0, 0.0, 0.7]
+axis = [0.0, 0.0, 1.0]
+angle = 0.6
+duration = 1.0
+"#
+    );
+    let scenario = Scenario::parse(&text, "behind").unwrap();
+    let setup = Setup::new(ModelChoice::Generated).unwrap();
+    let rows = setup.simulate(&scenario, EstimatorKind::Observer).unwrap();
+    let last = rows.last().unwrap();
+    assert!(last.q[0] > PI, "q1 ends at {}", last.q[0]);
+    for row in rows.iter().filter(|row| row.t >= 0.1) {
+        for i in 0..3 {
+            let error = (row.q[i] - row.q_d[i]).abs();
+            assert!(error < 1e-2, "t = {}: |q{} − q_d| = {error}", row.t, i + 1);
+        }
+    }
+}

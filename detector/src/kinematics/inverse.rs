@@ -1,13 +1,12 @@
 //! Closed-form inverse kinematics of the elbow arm: the four solutions
 //! (shoulder front/back × elbow up/down) and the branch of a given configuration.
 
-use std::f64::consts::PI;
 use std::fmt;
 
 use serde::Deserialize;
 
 use super::elbow::Trig;
-use super::{ElbowArm, JointMotion, KinematicsError};
+use super::{ElbowArm, JointMotion, KinematicsError, wrap_angle};
 
 /// Slack on cos θ₃ accepted at the boundary of the workspace before a target counts as
 /// unreachable (a target that far out is clamped onto the boundary).
@@ -77,12 +76,6 @@ impl fmt::Display for Branch {
         };
         write!(f, "shoulder {shoulder}, elbow {elbow}")
     }
-}
-
-/// `x` wrapped into (−π, π].
-fn wrap_angle(x: f64) -> f64 {
-    let y = x.rem_euclid(2.0 * PI);
-    if y > PI { y - 2.0 * PI } else { y }
 }
 
 impl ElbowArm {

@@ -5,6 +5,8 @@
 //! Frames and units: positions [m] in the base frame, joint angles [rad], the end effector is
 //! the origin of DH frame 3 (the tip of link 3).
 
+use std::f64::consts::PI;
+
 pub mod dh;
 mod elbow;
 mod inverse;
@@ -13,6 +15,12 @@ mod jacobian;
 pub use elbow::ElbowArm;
 pub use inverse::{Branch, Elbow, Shoulder};
 pub use jacobian::Configuration;
+
+/// The angle `x` [rad] wrapped into (−π, π].
+pub fn wrap_angle(x: f64) -> f64 {
+    let y = x.rem_euclid(2.0 * PI);
+    if y > PI { y - 2.0 * PI } else { y }
+}
 
 /// A joint position, velocity and acceleration at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]

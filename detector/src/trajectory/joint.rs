@@ -2,19 +2,21 @@
 //! branch, q̇_d = J⁻¹ ṗ_d, q̈_d = J⁻¹ (p̈_d − J̇ q̇_d).
 
 use super::{Path, TrajectoryError};
-use crate::kinematics::{Branch, ElbowArm, JointMotion};
+use crate::kinematics::{Branch, ElbowArm, JointMotion, wrap_angle};
 
 /// Default smallest inverse condition number σ_min(J)/σ_max(J) accepted along a reference;
 /// the paper's path stays above 0.26 on its branch.
 pub const DEFAULT_MIN_INVERSE_CONDITION: f64 = 1e-2;
 
-/// Desired joint position q_d [rad] (each in (−π, π]), velocity q̇_d [rad/s] and
-/// acceleration q̈_d [rad/s²] at one instant.
+/// Desired joint position q_d [rad], velocity q̇_d [rad/s] and acceleration q̈_d [rad/s²] at
+/// one instant.
 pub type JointSample = JointMotion;
 
 /// A Cartesian path mapped to the joint space of an elbow arm on one inverse-kinematics
-/// branch. Sampling is stateless, so q_d is always wrapped into (−π, π]: along a path on
-/// which a joint angle crosses ±π, q_d jumps by 2π there (the paper's path stays well inside).
+/// branch. [`JointReference::sample`] is stateless and wraps q_d into (−π, π], so along a path
+/// on which a joint angle crosses ±π it jumps by 2π there; [`JointReference::sample_near`]
+/// takes each angle within π of a given configuration, which keeps q_d continuous when that is
+/// the previous sample (as the simulation does).
 #[derive(Debug, Clone, PartialEq)]
 pub struct JointReference {
     path: Path,
@@ -76,6 +78,17 @@ impl JointReference {
                 p: cartesian.p,
                 source,
             })
+    }
+
+    /// [`JointReference::sample`] with each q_d,i moved by a multiple of 2π to within π of
+    /// `near[i]` [rad]; with `near` the previous sample (closer than π to the next one), q_d is
+    /// continuous where a joint crosses ±π.
+    pub fn sample_near(&self, t: f64, near: &[f64; 3]) -> Result<JointSample, TrajectoryError> {
+        let mut sample = self.sample(t)?;
+        for (q, near) in sample.q.iter_mut().zip(near) {
+            *q = near + wrap_angle(*q - near);
+        }
+        Ok(sample)
     }
 
     /// Samples the whole path every `step` [s] from 0 to its end (inclusive) and returns the
