@@ -99,7 +99,7 @@ pub enum BoundsError {
     },
 }
 
-/// Where to search q: a closed range [lo, hi] per joint ([rad] or [m]) with a number of
+/// Where to search q: a closed range [lo, hi] per joint (\[rad\] or \[m\]) with a number of
 /// equally spaced grid points (1 point fixes the joint at lo = hi).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct JointSpace<const N: usize> {
@@ -170,31 +170,31 @@ impl<const N: usize> JointSpace<N> {
 pub struct Extremum<const N: usize> {
     /// The value.
     pub value: f64,
-    /// Where it is reached ([rad] or [m]).
+    /// Where it is reached (\[rad\] or \[m\]).
     pub q: [f64; N],
 }
 
 /// The bounds of paper eqs. 2–5 and the quantity eq. 22 maximizes.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ObserverBounds<const N: usize> {
-    /// λ₁ = min_q λ_min(M(q))/2 [kg·m²] (eq. 3).
+    /// λ₁ = min_q λ_min(M(q))/2 \[kg·m²\] (eq. 3).
     pub lambda1: Extremum<N>,
-    /// λ₂ = max_q λ_max(M(q))/2 [kg·m²] (eq. 3).
+    /// λ₂ = max_q λ_max(M(q))/2 \[kg·m²\] (eq. 3).
     pub lambda2: Extremum<N>,
-    /// c̄₀ = max_q c₀(q) [kg·m²] with ‖C(q, q̇)‖₂ ≤ c₀(q)‖q̇‖ (eq. 5).
+    /// c̄₀ = max_q c₀(q) \[kg·m²\] with ‖C(q, q̇)‖₂ ≤ c₀(q)‖q̇‖ (eq. 5).
     pub c0_bar: Extremum<N>,
-    /// max_q c₀(q)/λ_min(M(q)) (eq. 22 without the speed factor) [1].
+    /// max_q c₀(q)/λ_min(M(q)) (eq. 22 without the speed factor) \[1\].
     pub c0_over_lambda_min: Extremum<N>,
 }
 
 impl<const N: usize> ObserverBounds<N> {
-    /// k₀ = c̄₀(v_max + η)/(2λ₁) (eq. 23) [1/s], for the joint-speed bound `v_max` [rad/s]
-    /// (eq. 20) and the estimation-error margin `eta` [rad/s].
+    /// k₀ = c̄₀(v_max + η)/(2λ₁) (eq. 23) \[1/s\], for the joint-speed bound `v_max` \[rad/s\]
+    /// (eq. 20) and the estimation-error margin `eta` \[rad/s\].
     pub fn k0(&self, v_max: f64, eta: f64) -> Result<f64, BoundsError> {
         Ok(self.c0_bar.value * speed_margin(v_max, eta)? / (2.0 * self.lambda1.value))
     }
 
-    /// k₀ = max_q c₀(q)(v_max + η)/λ_min(M(q)) (eq. 22) [1/s], never larger than
+    /// k₀ = max_q c₀(q)(v_max + η)/λ_min(M(q)) (eq. 22) \[1/s\], never larger than
     /// [`ObserverBounds::k0`].
     pub fn k0_pointwise(&self, v_max: f64, eta: f64) -> Result<f64, BoundsError> {
         Ok(self.c0_over_lambda_min.value * speed_margin(v_max, eta)?)
@@ -253,7 +253,7 @@ impl Objective {
     }
 }
 
-/// λ_min and λ_max of M(q) [kg·m²], by `faer`'s self-adjoint eigen-solver.
+/// λ_min and λ_max of M(q) \[kg·m²\], by `faer`'s self-adjoint eigen-solver.
 pub fn inertia_eigenvalue_range<D: DynamicsModel<N>, const N: usize>(
     model: &D,
     q: &[f64; N],
@@ -284,7 +284,7 @@ pub fn inertia_eigenvalue_range<D: DynamicsModel<N>, const N: usize>(
     Ok((lambda_min, lambda_max))
 }
 
-/// c₀(q) = max over unit q̇ of the spectral norm ‖C(q, q̇)‖₂ [kg·m²] (eq. 5), with a unit q̇
+/// c₀(q) = max over unit q̇ of the spectral norm ‖C(q, q̇)‖₂ \[kg·m²\] (eq. 5), with a unit q̇
 /// that reaches it.
 pub fn coriolis_bound<D: DynamicsModel<N>, const N: usize>(
     model: &D,

@@ -3,7 +3,7 @@
 //!
 //! - [`EnergyThreshold`], the paper's eq. 25: Π = |σ| ≥ ρ. Blind to forces that do no work:
 //!   a push orthogonal to the motion or on an arm at rest (the paper's limitations L1/L2).
-//! - [`MomentumThresholds`]: Π = ∃ i, |rᵢ| ≥ ρᵢ, one threshold per joint [N·m]. r ≈ τ_ext
+//! - [`MomentumThresholds`]: Π = ∃ i, |rᵢ| ≥ ρᵢ, one threshold per joint \[N·m\]. r ≈ τ_ext
 //!   (eq. 16) sees every force with a component in the range of Jᵀ, moving or not, which is
 //!   the step the paper's conclusion names.
 //! - [`Combined`]: either of the two.
@@ -24,15 +24,15 @@ pub trait CollisionDetector<const N: usize> {
     /// The detector's name as the command line spells it (`energy`, ...).
     fn name(&self) -> &'static str;
 
-    /// Π: whether the energy residual `sigma` [W] (eq. 11) and the momentum residual `r`
-    /// [N·m] (eq. 15) of one sample indicate a collision.
+    /// Π: whether the energy residual `sigma` \[W\] (eq. 11) and the momentum residual `r`
+    /// \[N·m\] (eq. 15) of one sample indicate a collision.
     fn fires(&self, sigma: f64, r: &[f64; N]) -> bool;
 }
 
-/// Eq. 25: |σ| ≥ ρ with the threshold ρ [W].
+/// Eq. 25: |σ| ≥ ρ with the threshold ρ \[W\].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EnergyThreshold {
-    /// ρ [W].
+    /// ρ \[W\].
     pub threshold: f64,
 }
 
@@ -46,16 +46,16 @@ impl<const N: usize> CollisionDetector<N> for EnergyThreshold {
     }
 }
 
-/// |rᵢ| ≥ ρᵢ for some joint i, with one threshold ρᵢ [N·m] per joint.
+/// |rᵢ| ≥ ρᵢ for some joint i, with one threshold ρᵢ \[N·m\] per joint.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MomentumThresholds<const N: usize> {
-    /// ρᵢ [N·m], joint by joint.
+    /// ρᵢ \[N·m\], joint by joint.
     pub thresholds: [f64; N],
 }
 
 impl<const N: usize> MomentumThresholds<N> {
     /// Which joints carry a torque above their threshold: |rᵢ| ≥ ρᵢ (isolation, Haddadin et
-    /// al. 2017 §IV), `r` [N·m].
+    /// al. 2017 §IV), `r` \[N·m\].
     pub fn joints_over(&self, r: &[f64; N]) -> [bool; N] {
         std::array::from_fn(|i| r[i].abs() >= self.thresholds[i])
     }
@@ -133,8 +133,8 @@ impl fmt::Display for DetectorKind {
 }
 
 impl DetectorKind {
-    /// The gain [1/s] of the slowest residual filter the detector reads: k_σ [1/s] for
-    /// `energy`, the smallest of the diagonal `k_r` [1/s] for `momentum`, the smaller of both
+    /// The gain \[1/s\] of the slowest residual filter the detector reads: k_σ \[1/s\] for
+    /// `energy`, the smallest of the diagonal `k_r` \[1/s\] for `momentum`, the smaller of both
     /// for `combined`. An event is explained by a force up to five of its time constants
     /// after the force ends ([`crate::detection::detect`]).
     pub fn grace_gain<const N: usize>(self, k_sigma: f64, k_r: &[f64; N]) -> f64 {
@@ -196,8 +196,8 @@ pub enum Detector<const N: usize> {
 }
 
 impl<const N: usize> Detector<N> {
-    /// The detector `kind` with the energy threshold ρ [W] and the momentum thresholds ρᵢ
-    /// [N·m] (each read only by the detectors that use it, but all checked).
+    /// The detector `kind` with the energy threshold ρ \[W\] and the momentum thresholds ρᵢ
+    /// \[N·m\] (each read only by the detectors that use it, but all checked).
     pub fn new(
         kind: DetectorKind,
         energy_threshold: f64,
@@ -243,17 +243,17 @@ impl<const N: usize> CollisionDetector<N> for Detector<N> {
     }
 }
 
-/// Keeps a detector silent for `delay` [s] after a reset: Π is forced low on the samples
+/// Keeps a detector silent for `delay` \[s\] after a reset: Π is forced low on the samples
 /// before the first one at or after `delay`. A delay of 0 arms at once (the paper).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Arming {
     delay: f64,
-    /// Time since the first sample after the reset [s], `None` before it.
+    /// Time since the first sample after the reset \[s\], `None` before it.
     elapsed: Option<f64>,
 }
 
 impl Arming {
-    /// Arms `delay` [s] after the first sample; `delay` must be finite and ≥ 0.
+    /// Arms `delay` \[s\] after the first sample; `delay` must be finite and ≥ 0.
     pub fn new(delay: f64) -> Result<Self, ThresholdError> {
         if !(delay.is_finite() && delay >= 0.0) {
             return Err(ThresholdError {
@@ -273,7 +273,7 @@ impl Arming {
         elapsed: None,
     };
 
-    /// The delay [s].
+    /// The delay \[s\].
     pub fn delay(&self) -> f64 {
         self.delay
     }
@@ -283,7 +283,7 @@ impl Arming {
         self.elapsed = None;
     }
 
-    /// Advances to a new sample `dt` [s] after the previous one (ignored on the first) and
+    /// Advances to a new sample `dt` \[s\] after the previous one (ignored on the first) and
     /// tells whether the detector is armed there. Sample times k·dt that equal the delay up to
     /// rounding count as reached.
     pub fn step(&mut self, dt: f64) -> bool {
@@ -299,14 +299,14 @@ impl Arming {
 pub struct MomentumCalibration {
     /// Factor over the largest force-free |rᵢ|.
     pub margin: f64,
-    /// Smallest threshold [N·m].
+    /// Smallest threshold \[N·m\].
     pub floor: f64,
-    /// Start of the stretch of the force-free run that is searched [s] (after the start-up).
+    /// Start of the stretch of the force-free run that is searched \[s\] (after the start-up).
     pub from: f64,
 }
 
 impl MomentumCalibration {
-    /// The thresholds ρᵢ [N·m] from the force-free residuals `r` [N·m] at times `t` [s].
+    /// The thresholds ρᵢ \[N·m\] from the force-free residuals `r` \[N·m\] at times `t` \[s\].
     pub fn thresholds<'a, const N: usize>(
         &self,
         samples: impl IntoIterator<Item = (f64, &'a [f64; N])>,

@@ -10,11 +10,11 @@ use dynamics::Mcgt;
 /// The desired joint motion at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Reference<const N: usize> {
-    /// Desired position q_d [rad].
+    /// Desired position q_d \[rad\].
     pub q: [f64; N],
-    /// Desired velocity q̇_d [rad/s].
+    /// Desired velocity q̇_d \[rad/s\].
     pub qd: [f64; N],
-    /// Desired acceleration q̈_d [rad/s²].
+    /// Desired acceleration q̈_d \[rad/s²\].
     pub qdd: [f64; N],
 }
 
@@ -28,7 +28,7 @@ pub struct ControlGainError {
     pub value: f64,
 }
 
-/// Feedback linearization + PD (eq. 24) with the diagonal gains K_p [1/s²] and K_d [1/s].
+/// Feedback linearization + PD (eq. 24) with the diagonal gains K_p \[1/s²\] and K_d \[1/s\].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FeedbackLinearization<const N: usize> {
     kp: [f64; N],
@@ -36,7 +36,7 @@ pub struct FeedbackLinearization<const N: usize> {
 }
 
 impl<const N: usize> FeedbackLinearization<N> {
-    /// A controller with the diagonals of K_p [1/s²] and K_d [1/s].
+    /// A controller with the diagonals of K_p \[1/s²\] and K_d \[1/s\].
     pub fn new(kp: [f64; N], kd: [f64; N]) -> Result<Self, ControlGainError> {
         for (name, gains) in [("kp", &kp), ("kd", &kd)] {
             for (i, &value) in gains.iter().enumerate() {
@@ -51,8 +51,8 @@ impl<const N: usize> FeedbackLinearization<N> {
         Ok(FeedbackLinearization { kp, kd })
     }
 
-    /// The commanded torque τ_m [N·m] (eq. 24) at the measured position `q` [rad] and the
-    /// estimated velocity `qd_hat` [rad/s], given the nominal model's `terms` at (q, q̇̂).
+    /// The commanded torque τ_m \[N·m\] (eq. 24) at the measured position `q` \[rad\] and the
+    /// estimated velocity `qd_hat` \[rad/s\], given the nominal model's `terms` at (q, q̇̂).
     pub fn torque(
         &self,
         terms: &Mcgt<N>,

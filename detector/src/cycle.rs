@@ -17,13 +17,13 @@ use dynamics::DynamicsModel;
 /// What one cycle produced at its sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CycleOutput<const N: usize> {
-    /// Velocity estimate q̇̂ [rad/s].
+    /// Velocity estimate q̇̂ \[rad/s\].
     pub qd_hat: [f64; N],
-    /// Commanded torque τ_m [N·m], held until the next sample.
+    /// Commanded torque τ_m \[N·m\], held until the next sample.
     pub tau_m: [f64; N],
-    /// Energy residual σ [W] (eq. 11).
+    /// Energy residual σ \[W\] (eq. 11).
     pub sigma: f64,
-    /// Momentum residual r [N·m] (eq. 15).
+    /// Momentum residual r \[N·m\] (eq. 15).
     pub r: [f64; N],
     /// Collision signal Π of the cycle's detector (|σ| ≥ ρ, eq. 25, unless another was
     /// chosen), false while the detector is not armed.
@@ -46,7 +46,7 @@ pub struct DetectorCycle<M, E, const N: usize> {
 }
 
 impl<M: DynamicsModel<N>, E: VelocityEstimator<N>, const N: usize> DetectorCycle<M, E, N> {
-    /// A cycle from its blocks with the paper's detector |σ| ≥ ρ, `threshold` being ρ [W],
+    /// A cycle from its blocks with the paper's detector |σ| ≥ ρ, `threshold` being ρ \[W\],
     /// armed from the first sample.
     pub fn new(
         model: M,
@@ -96,7 +96,7 @@ impl<M: DynamicsModel<N>, E: VelocityEstimator<N>, const N: usize> DetectorCycle
         self.tau_held = [0.0; N];
     }
 
-    /// Runs the cycle at a new sample `dt` [s] after the previous one (ignored on the first),
+    /// Runs the cycle at a new sample `dt` \[s\] after the previous one (ignored on the first),
     /// tracking `reference`. Fails only if the nominal M(q) is not positive definite.
     pub fn step(
         &mut self,

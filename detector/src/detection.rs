@@ -14,23 +14,23 @@
 use crate::simulation::{AppliedForce, Row};
 use serde::Serialize;
 
-/// The collision signal Π(σ) of eq. 25: |σ| ≥ ρ, with σ [W] and the threshold ρ [W].
+/// The collision signal Π(σ) of eq. 25: |σ| ≥ ρ, with σ \[W\] and the threshold ρ \[W\].
 pub fn collision_signal(sigma: f64, threshold: f64) -> bool {
     sigma.abs() >= threshold
 }
 
-/// A labelled phase of the experiment (the paper's A–G), covering [start, end) [s].
+/// A labelled phase of the experiment (the paper's A–G), covering [start, end) \[s\].
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Phase {
     /// Its label.
     pub label: String,
-    /// Start [s].
+    /// Start \[s\].
     pub start: f64,
-    /// End [s].
+    /// End \[s\].
     pub end: f64,
 }
 
-/// The label of the phase containing `t` [s] (the last phase also owns its end instant;
+/// The label of the phase containing `t` \[s\] (the last phase also owns its end instant;
 /// `"-"` outside every phase).
 pub fn phase_at(phases: &[Phase], t: f64) -> &str {
     phases
@@ -44,13 +44,13 @@ pub fn phase_at(phases: &[Phase], t: f64) -> &str {
 /// detector).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Event {
-    /// First sample of the interval [s].
+    /// First sample of the interval \[s\].
     pub start: f64,
-    /// Last sample of the interval [s].
+    /// Last sample of the interval \[s\].
     pub end: f64,
     /// Phase at `start`.
     pub phase: String,
-    /// σ [W] of largest magnitude within the event (signed).
+    /// σ \[W\] of largest magnitude within the event (signed).
     pub peak: f64,
     /// Whether it begins while a force acts or within 5/k_σ after one ends.
     pub correct: bool,
@@ -61,15 +61,15 @@ pub struct Event {
 pub struct Push {
     /// The force's name in the scenario.
     pub name: String,
-    /// Its start [s].
+    /// Its start \[s\].
     pub start: f64,
-    /// Its end [s].
+    /// Its end \[s\].
     pub end: f64,
     /// Phase at its start.
     pub phase: String,
     /// Whether a correct event begins during it or within 5/k_σ after.
     pub detected: bool,
-    /// Time from its start to the first such event [s], if detected.
+    /// Time from its start to the first such event \[s\], if detected.
     pub delay: Option<f64>,
     /// The phase in which that event begins, if detected.
     pub detected_in: Option<String>,
@@ -89,7 +89,7 @@ pub struct Detections {
 }
 
 /// Finds the events of a run and classifies them against the applied `forces`, with the
-/// residual gain `k_sigma` [1/s] setting the 5/k_σ grace time.
+/// residual gain `k_sigma` \[1/s\] setting the 5/k_σ grace time.
 pub fn detect<const N: usize>(
     rows: &[Row<N>],
     forces: &[AppliedForce],

@@ -82,27 +82,27 @@ pub struct RunOutcome<const N: usize> {
     pub estimator: EstimatorKind,
     /// Name of the nominal dynamics model (`generated`, `newton-euler`).
     pub model: String,
-    /// Threshold ρ [W].
+    /// Threshold ρ \[W\].
     pub threshold: f64,
     /// Collision detector.
     pub detector: DetectorKind,
-    /// Momentum thresholds ρᵢ [N·m] of the momentum and combined detectors and of isolation:
+    /// Momentum thresholds ρᵢ \[N·m\] of the momentum and combined detectors and of isolation:
     /// the scenario's, or calibrated when the detector reads them, else `None` (an energy run
     /// is one simulation, as in the paper, and its events are not isolated).
     pub momentum_thresholds: Option<[f64; N]>,
     /// How they were calibrated, `None` when the scenario gives them.
     pub momentum_calibration: Option<MomentumCalibration>,
-    /// Time after t = 0 during which the detector is silent [s].
+    /// Time after t = 0 during which the detector is silent \[s\].
     pub arming_delay: f64,
-    /// Sample rate [Hz].
+    /// Sample rate \[Hz\].
     pub sample_rate_hz: f64,
     /// Plant mass scale.
     pub mass_scale: f64,
-    /// Energy residual gain k_σ [1/s].
+    /// Energy residual gain k_σ \[1/s\].
     pub k_sigma: f64,
-    /// Momentum residual gains, the diagonal of K_r [1/s].
+    /// Momentum residual gains, the diagonal of K_r \[1/s\].
     pub k_r: [f64; N],
-    /// Observer gain k₀ [1/s].
+    /// Observer gain k₀ \[1/s\].
     pub k0: f64,
     /// The joint encoders the digital loop read.
     pub sensor: SensorSection,
@@ -276,7 +276,7 @@ pub fn simulate<M: DynamicsModel<3> + Clone>(
 /// Runs `scenario` with the velocity estimator `estimator`, the nominal dynamics `model`
 /// (named `model_name` in reports) for the controller, observer and residuals, the same model
 /// scaled by the scenario's mass scale as the plant, the elbow kinematics `arm`, and the
-/// observer gain `k0` [1/s]; the collision detector, its thresholds and arming delay, and
+/// observer gain `k0` \[1/s\]; the collision detector, its thresholds and arming delay, and
 /// bias compensation come from the scenario's `[detection]` and `[identification]`.
 pub fn run<M: DynamicsModel<3> + Clone>(
     scenario: &Scenario,
@@ -463,7 +463,7 @@ impl Setup {
         &self.arm
     }
 
-    /// The observer gain of `scenario` [1/s]: its `observer.k0` if given, else eq. 23,
+    /// The observer gain of `scenario` \[1/s\]: its `observer.k0` if given, else eq. 23,
     /// k₀ = c̄₀(v_max + η)/(2λ₁) with the scenario's v_max and η.
     pub fn k0(&self, scenario: &Scenario) -> Result<f64, BoundsError> {
         match scenario.observer.k0 {

@@ -3,7 +3,7 @@
 //! it.
 //!
 //! The momentum residual is a first-order filtered image of the external joint torque
-//! (eq. 16, ṙ = K_r(τ_ext − r)), and a force f [N] at the end effector gives τ_ext = Jᵀ(q) f.
+//! (eq. 16, ṙ = K_r(τ_ext − r)), and a force f \[N\] at the end effector gives τ_ext = Jᵀ(q) f.
 //! So:
 //!
 //! - *isolation*: joint i carries the contact when |rᵢ| ≥ ρᵢ, its momentum threshold;
@@ -27,29 +27,29 @@ use crate::linalg::{cholesky_solve, mat_vec, norm};
 use crate::simulation::{AppliedForce, Row};
 use serde::Serialize;
 
-/// Smallest singular value of J [m/rad] below which the pseudo-inverse is damped (a tenth of
+/// Smallest singular value of J \[m/rad\] below which the pseudo-inverse is damped (a tenth of
 /// the forearm's 0.4 m).
 pub const DAMPING_REGION: f64 = 0.04;
-/// Damping λ at a singularity [m/rad].
+/// Damping λ at a singularity \[m/rad\].
 pub const MAX_DAMPING: f64 = 0.04;
 
 /// The least-squares map τ ↦ f̂ = (J Jᵀ + λ² I)⁻¹ J τ of one configuration (module docs):
-/// built once, it turns any number of joint torques [N·m] into end-effector forces [N].
+/// built once, it turns any number of joint torques \[N·m\] into end-effector forces \[N\].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum ForceMap {
     /// Outside the damping region λ = 0 and the map is J⁻ᵀ, solved by the block structure of J.
     Exact(Configuration),
     /// Inside it, the damped normal equations.
     Damped {
-        /// J(q) [m/rad].
+        /// J(q) \[m/rad\].
         jacobian: [[f64; 3]; 3],
-        /// J Jᵀ + λ² I [m²/rad²].
+        /// J Jᵀ + λ² I \[m²/rad²\].
         damped_gram: [[f64; 3]; 3],
     },
 }
 
 impl ForceMap {
-    /// The map at joint angles `q` [rad].
+    /// The map at joint angles `q` \[rad\].
     pub fn at(arm: &ElbowArm, q: &[f64; 3]) -> ForceMap {
         let configuration = arm.configuration(q);
         let smallest = configuration.singular_values()[2];
@@ -70,8 +70,8 @@ impl ForceMap {
         }
     }
 
-    /// The end-effector force f̂ [N] (base frame) whose joint torque Jᵀ f̂ best explains `tau`
-    /// [N·m]: (Jᵀ)⁺ τ, damped near singularities.
+    /// The end-effector force f̂ \[N\] (base frame) whose joint torque Jᵀ f̂ best explains `tau`
+    /// \[N·m\]: (Jᵀ)⁺ τ, damped near singularities.
     pub fn apply(&self, tau: &[f64; 3]) -> [f64; 3] {
         match self {
             ForceMap::Exact(configuration) => configuration.solve_jacobian_transpose(tau),
@@ -85,8 +85,8 @@ impl ForceMap {
     }
 }
 
-/// The end-effector force f̂ [N] (base frame) whose joint torque Jᵀ(q) f̂ best explains `tau`
-/// [N·m] at joint angles `q` [rad]: [`ForceMap::apply`] of [`ForceMap::at`] `q`.
+/// The end-effector force f̂ \[N\] (base frame) whose joint torque Jᵀ(q) f̂ best explains `tau`
+/// \[N·m\] at joint angles `q` \[rad\]: [`ForceMap::apply`] of [`ForceMap::at`] `q`.
 pub fn force_estimate(arm: &ElbowArm, q: &[f64; 3], tau: &[f64; 3]) -> [f64; 3] {
     ForceMap::at(arm, q).apply(tau)
 }
@@ -97,9 +97,9 @@ pub struct EventIdentification {
     /// Joints (numbered from 1) with |rᵢ − r₀ᵢ| ≥ ρᵢ at some sample of the event; `None`
     /// without momentum thresholds.
     pub joints: Option<Vec<usize>>,
-    /// f̂ [N], base frame, at the event's sample of largest ‖r − r₀‖.
+    /// f̂ \[N\], base frame, at the event's sample of largest ‖r − r₀‖.
     pub force: [f64; 3],
-    /// The baseline r₀ [N·m] subtracted (zero without bias compensation).
+    /// The baseline r₀ \[N·m\] subtracted (zero without bias compensation).
     pub baseline: [f64; 3],
 }
 
@@ -122,14 +122,14 @@ pub struct Identification {
     pub events: Vec<EventIdentification>,
     /// One per push of the run, in the same order.
     pub pushes: Vec<PushIdentification>,
-    /// The latched baseline r₀ [N·m] at every sample, whether or not the events use it.
+    /// The latched baseline r₀ \[N·m\] at every sample, whether or not the events use it.
     pub baseline: Vec<[f64; 3]>,
     /// The kinematics f̂ is computed with.
     arm: ElbowArm,
 }
 
 impl Identification {
-    /// f̂ [N] at every sample of `rows` (the rows identified), from r as it is or, with
+    /// f̂ \[N\] at every sample of `rows` (the rows identified), from r as it is or, with
     /// `compensated`, from r − r₀: what the force figure plots. Computed on demand, since a
     /// run scores its pushes on their own samples only.
     pub fn force_series(&self, rows: &[Row<3>], compensated: bool) -> Vec<[f64; 3]> {
@@ -169,7 +169,7 @@ fn baselines(rows: &[Row<3>], detections: &Detections, lookback: usize) -> Vec<[
     baseline
 }
 
-/// The index of the first sample at or after `t` [s].
+/// The index of the first sample at or after `t` \[s\].
 fn sample_at<const N: usize>(rows: &[Row<N>], t: f64) -> usize {
     rows.partition_point(|row| row.t < t)
 }
@@ -204,7 +204,7 @@ fn force_error(
 /// Isolates and identifies every event of a run and scores the identification of every push:
 /// `rows` of the run, its `detections` against the applied `forces`, the arm's kinematics,
 /// the momentum `thresholds` that decide isolation (none: no isolation), whether events are bias-compensated, and
-/// the `lookback` [s] of the baseline before an event's first sample.
+/// the `lookback` \[s\] of the baseline before an event's first sample.
 pub fn identify(
     rows: &[Row<3>],
     detections: &Detections,

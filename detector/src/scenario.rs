@@ -21,7 +21,7 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ("compliant", include_str!("../scenarios/compliant.toml")),
 ];
 
-/// Sample rate when a scenario gives none [Hz].
+/// Sample rate when a scenario gives none \[Hz\].
 pub const DEFAULT_SAMPLE_RATE_HZ: f64 = 1000.0;
 /// RK4 steps of the plant per sample interval when a scenario gives none.
 pub const DEFAULT_PLANT_SUBSTEPS: u32 = 2;
@@ -36,7 +36,7 @@ fn default_plant_substeps() -> u32 {
 
 /// Calibrated momentum thresholds are this factor over the largest force-free |rᵢ|.
 pub const DEFAULT_MOMENTUM_MARGIN: f64 = 2.0;
-/// The smallest calibrated momentum threshold [N·m]: below it r at 1 kHz is numerical
+/// The smallest calibrated momentum threshold \[N·m\]: below it r at 1 kHz is numerical
 /// residue (its discretization error), not a property of the task.
 pub const DEFAULT_MOMENTUM_FLOOR: f64 = 0.1;
 
@@ -97,9 +97,9 @@ pub struct PlantSection {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ControllerSection {
-    /// Diagonal of K_p [1/s²].
+    /// Diagonal of K_p \[1/s²\].
     pub kp: [f64; 3],
-    /// Diagonal of K_d [1/s].
+    /// Diagonal of K_d \[1/s\].
     pub kd: [f64; 3],
 }
 
@@ -107,9 +107,9 @@ pub struct ControllerSection {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ResidualSection {
-    /// Energy residual gain k_σ [1/s].
+    /// Energy residual gain k_σ \[1/s\].
     pub k_sigma: f64,
-    /// Diagonal of the momentum residual gain K_r [1/s].
+    /// Diagonal of the momentum residual gain K_r \[1/s\].
     pub k_r: [f64; 3],
 }
 
@@ -117,11 +117,11 @@ pub struct ResidualSection {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ObserverSection {
-    /// Bound on the joint speed v_max [rad/s] (eq. 20).
+    /// Bound on the joint speed v_max \[rad/s\] (eq. 20).
     pub v_max: f64,
-    /// Bound η [rad/s] on the estimation error (eq. 22).
+    /// Bound η \[rad/s\] on the estimation error (eq. 22).
     pub eta: f64,
-    /// Optional: k₀ [1/s] instead of eq. 23's c̄₀(v_max + η)/(2λ₁).
+    /// Optional: k₀ \[1/s\] instead of eq. 23's c̄₀(v_max + η)/(2λ₁).
     #[serde(default)]
     pub k0: Option<f64>,
 }
@@ -130,12 +130,12 @@ pub struct ObserverSection {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DetectionSection {
-    /// Threshold ρ [W] of the energy residual.
+    /// Threshold ρ \[W\] of the energy residual.
     pub threshold: f64,
     /// Optional: the detector, `energy` (default, eq. 25), `momentum` or `combined`.
     #[serde(default)]
     pub detector: DetectorKind,
-    /// Optional: thresholds ρᵢ [N·m] of the momentum residual, joint by joint. When absent
+    /// Optional: thresholds ρᵢ \[N·m\] of the momentum residual, joint by joint. When absent
     /// they are calibrated on a force-free run of the scenario ([`DetectionSection::calibration`]).
     #[serde(default)]
     pub momentum_thresholds: Option<[f64; 3]>,
@@ -143,10 +143,10 @@ pub struct DetectionSection {
     /// [`DEFAULT_MOMENTUM_MARGIN`].
     #[serde(default = "default_momentum_margin")]
     pub momentum_margin: f64,
-    /// Optional: the smallest calibrated ρᵢ [N·m], default [`DEFAULT_MOMENTUM_FLOOR`].
+    /// Optional: the smallest calibrated ρᵢ \[N·m\], default [`DEFAULT_MOMENTUM_FLOOR`].
     #[serde(default = "default_momentum_floor")]
     pub momentum_floor: f64,
-    /// Optional: the detector stays silent for this long after t = 0 [s], default 0 (the
+    /// Optional: the detector stays silent for this long after t = 0 \[s\], default 0 (the
     /// paper: armed from the start, so the start-up transient is reported).
     #[serde(default)]
     pub arming_delay: f64,
@@ -181,11 +181,11 @@ pub struct IdentificationSection {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct InitialSection {
-    /// End-effector position [m], base frame; q(0) is its inverse kinematics on `branch`.
+    /// End-effector position \[m\], base frame; q(0) is its inverse kinematics on `branch`.
     pub position: [f64; 3],
     /// Inverse-kinematics branch of q(0) and of the whole desired path.
     pub branch: Branch,
-    /// Joint velocity q̇(0) [rad/s]. Every estimator starts from q̇̂(0) = 0.
+    /// Joint velocity q̇(0) \[rad/s\]. Every estimator starts from q̇̂(0) = 0.
     pub velocity: [f64; 3],
 }
 
@@ -198,9 +198,9 @@ pub struct Scenario {
     /// Optional: one line for reports.
     #[serde(default)]
     pub description: String,
-    /// Duration [s].
+    /// Duration \[s\].
     pub duration: f64,
-    /// Optional: sample rate of the controller, observer and residuals [Hz], default
+    /// Optional: sample rate of the controller, observer and residuals \[Hz\], default
     /// [`DEFAULT_SAMPLE_RATE_HZ`].
     #[serde(default = "default_sample_rate_hz")]
     pub sample_rate_hz: f64,

@@ -4,7 +4,7 @@
 //!
 //! At sample k the encoder of joint i reports
 //!
-//! q̃ᵢ,ₖ = Δ · round((qᵢ(t_k) + nᵢ,ₖ) / Δ),   Δ = 2π / counts [rad],   nᵢ,ₖ ~ N(0, s²) i.i.d.,
+//! q̃ᵢ,ₖ = Δ · round((qᵢ(t_k) + nᵢ,ₖ) / Δ),   Δ = 2π / counts \[rad\],   nᵢ,ₖ ~ N(0, s²) i.i.d.,
 //!
 //! a mid-tread quantizer (the nearest count, so the error of an exact encoder is at most Δ/2
 //! and unbiased) applied to the noisy angle, so the reading is always a whole number of counts.
@@ -25,10 +25,10 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct SensorSection {
-    /// Encoder resolution [counts per revolution] of every joint; `None` reads q exactly.
+    /// Encoder resolution \[counts per revolution\] of every joint; `None` reads q exactly.
     #[serde(default)]
     pub encoder_counts: Option<i64>,
-    /// Standard deviation s of the additive Gaussian noise on every joint position [rad].
+    /// Standard deviation s of the additive Gaussian noise on every joint position \[rad\].
     #[serde(default)]
     pub noise_std: f64,
     /// Seed of the noise generator.
@@ -77,7 +77,7 @@ impl SensorSection {
         Ok(())
     }
 
-    /// The quantization step Δ = 2π/counts [rad], if the encoders have a finite resolution.
+    /// The quantization step Δ = 2π/counts \[rad\], if the encoders have a finite resolution.
     pub fn step(&self) -> Option<f64> {
         self.encoder_counts
             .map(|counts| std::f64::consts::TAU / counts as f64)
@@ -87,7 +87,7 @@ impl SensorSection {
 /// The encoders of an N-joint arm: turns true joint positions into readings, sample by sample.
 #[derive(Debug, Clone)]
 pub struct Encoders<const N: usize> {
-    /// Quantization step Δ [rad], `None` for exact readings.
+    /// Quantization step Δ \[rad\], `None` for exact readings.
     step: Option<f64>,
     /// The noise distribution N(0, s²), `None` without noise.
     noise: Option<Normal<f64>>,
@@ -132,7 +132,7 @@ impl<const N: usize> Encoders<N> {
         self.rng = ChaCha8Rng::seed_from_u64(self.seed);
     }
 
-    /// The reading q̃ [rad] of the true joint positions `q` [rad] at one sample.
+    /// The reading q̃ \[rad\] of the true joint positions `q` \[rad\] at one sample.
     pub fn measure(&mut self, q: &[f64; N]) -> [f64; N] {
         std::array::from_fn(|i| {
             let noisy = match &self.noise {

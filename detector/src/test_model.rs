@@ -7,11 +7,11 @@ use dynamics::DynamicsModel;
 /// Planar 2R arm in the vertical (x, y) plane, gravity along −y, point masses at the link tips.
 #[derive(Debug, Clone, Copy)]
 pub struct PlanarTwoLink {
-    /// Link masses [kg].
+    /// Link masses \[kg\].
     pub m: [f64; 2],
-    /// Link lengths [m].
+    /// Link lengths \[m\].
     pub l: [f64; 2],
-    /// Gravitational acceleration [m/s²].
+    /// Gravitational acceleration \[m/s²\].
     pub g0: f64,
 }
 

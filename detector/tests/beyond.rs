@@ -21,7 +21,7 @@ use detector::report::STARTUP_END;
 use detector::scenario::Scenario;
 use std::sync::OnceLock;
 
-/// A built-in scenario run with `detector` and an arming delay [s].
+/// A built-in scenario run with `detector` and an arming delay \[s\].
 fn run(name: &str, estimator: EstimatorKind, detector: DetectorKind, arming: f64) -> RunOutcome<3> {
     let mut scenario = common::scenario(name);
     scenario.detection.detector = detector;
@@ -44,7 +44,7 @@ fn combined(name: &str, estimator: EstimatorKind) -> &'static RunOutcome<3> {
     RUNS[index].get_or_init(|| run(name, estimator, Combined, 0.0))
 }
 
-/// Start times [s] of the incorrect events at or after the start-up's end.
+/// Start times \[s\] of the incorrect events at or after the start-up's end.
 fn late_false_alarms(outcome: &RunOutcome<3>) -> Vec<f64> {
     let events = &outcome.detections.events;
     events
@@ -164,7 +164,7 @@ fn bias_compensation_cannot_remove_a_changing_bias_or_a_slow_onset() {
 }
 
 /// A scenario with the arm held at rest at the paper's p₀ by a stiff controller (so the
-/// configuration stays put under the force) and one push of `force` [N] from 0.5 s to 1.0 s.
+/// configuration stays put under the force) and one push of `force` \[N\] from 0.5 s to 1.0 s.
 fn held_at_rest(force: [f64; 3]) -> Scenario {
     let text = format!(
         r#"

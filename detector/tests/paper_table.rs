@@ -14,7 +14,7 @@ use detector::detection::Detections;
 use detector::estimate::EstimatorKind::{FiniteDifference, Observer};
 use detector::report::paper::{PAPER, row_cells};
 
-/// Start times [s] of the incorrect events.
+/// Start times \[s\] of the incorrect events.
 fn false_alarms(detections: &Detections) -> Vec<f64> {
     detections
         .events

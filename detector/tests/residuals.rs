@@ -17,7 +17,7 @@ mod common;
 use detector::estimate::EstimatorKind::{Observer, TrueVelocity};
 use detector::experiment::RunOutcome;
 
-/// Largest |σ| [W] and largest |r_i| [N·m] of the ideal path without forces, true velocity.
+/// Largest |σ| \[W\] and largest |r_i| \[N·m\] of the ideal path without forces, true velocity.
 fn residual_floor(sample_rate_hz: f64) -> (f64, f64) {
     let mut scenario = common::scenario("ideal");
     scenario.force.clear();

@@ -22,7 +22,7 @@ const INERTIA_TOLERANCE: f64 = 1e-9;
 pub struct RobotDescription {
     /// The robot's name: the description file's stem (`elbow3r` for `elbow3r.toml`).
     pub name: String,
-    /// Gravitational acceleration in the base frame [m/s²], e.g. `(0, 0, −9.81)`.
+    /// Gravitational acceleration in the base frame \[m/s²\], e.g. `(0, 0, −9.81)`.
     pub gravity: [f64; 3],
     /// The joints from base to tip; joint `i` (1-based in messages) moves link `i`.
     pub joints: Vec<Joint>,
@@ -32,9 +32,9 @@ pub struct RobotDescription {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum JointKind {
-    /// θ_i = q_i + offset [rad].
+    /// θ_i = q_i + offset \[rad\].
     Revolute,
-    /// d_i = q_i + offset [m].
+    /// d_i = q_i + offset \[m\].
     Prismatic,
 }
 
@@ -46,11 +46,11 @@ pub enum JointKind {
 pub struct Joint {
     /// Revolute or prismatic.
     pub kind: JointKind,
-    /// Link length a_i along x_i [m].
+    /// Link length a_i along x_i \[m\].
     pub a: f64,
     /// Link twist α_i about x_i.
     pub alpha: Angle,
-    /// Link offset d_i along z_{i−1} [m] (for a prismatic joint: the offset added to q_i).
+    /// Link offset d_i along z_{i−1} \[m\] (for a prismatic joint: the offset added to q_i).
     pub d: f64,
     /// Joint angle θ_i about z_{i−1} (for a revolute joint: the offset added to q_i).
     pub theta: Angle,
@@ -61,9 +61,9 @@ pub struct Joint {
 /// The inertial parameters of one link, in DH frame i.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Link {
-    /// Mass [kg].
+    /// Mass \[kg\].
     pub mass: f64,
-    /// Centre of mass in DH frame i [m].
+    /// Centre of mass in DH frame i \[m\].
     pub com: [f64; 3],
     /// Inertia about the centre of mass, axes of DH frame i.
     pub inertia: Inertia,
@@ -72,14 +72,14 @@ pub struct Link {
 /// The inertia tensor of a link about its centre of mass, axes of DH frame i.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Inertia {
-    /// A full symmetric tensor [kg·m²].
+    /// A full symmetric tensor \[kg·m²\].
     Tensor([[f64; 3]; 3]),
     /// A solid cylinder of the link's mass whose axis is along one axis of frame i: axial
     /// moment m r²/2, transverse moments m(3r² + L²)/12, no products of inertia.
     Cylinder {
-        /// Length L [m].
+        /// Length L \[m\].
         length: f64,
-        /// Radius r [m].
+        /// Radius r \[m\].
         radius: f64,
         /// The axis of frame i the cylinder lies along.
         axis: Axis,
@@ -240,7 +240,7 @@ fn gcd(mut a: u64, mut b: u64) -> u64 {
 }
 
 impl Inertia {
-    /// The tensor about the centre of mass [kg·m²] for a link of mass `mass` [kg].
+    /// The tensor about the centre of mass \[kg·m²\] for a link of mass `mass` \[kg\].
     pub fn tensor(&self, mass: f64) -> [[f64; 3]; 3] {
         match *self {
             Inertia::Tensor(t) => t,
@@ -262,7 +262,7 @@ impl Inertia {
 }
 
 impl Link {
-    /// The inertia tensor about the centre of mass, axes of DH frame i [kg·m²].
+    /// The inertia tensor about the centre of mass, axes of DH frame i \[kg·m²\].
     pub fn inertia_tensor(&self) -> [[f64; 3]; 3] {
         self.inertia.tensor(self.mass)
     }
@@ -546,7 +546,7 @@ fn required<T: serde::de::DeserializeOwned>(
     optional(table, key)?.ok_or((key, "missing key".to_owned()))
 }
 
-/// A finite length [m].
+/// A finite length \[m\].
 fn length(key: &'static str, value: f64) -> Result<f64, Invalid> {
     if value.is_finite() {
         Ok(value)

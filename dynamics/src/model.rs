@@ -3,8 +3,8 @@
 /// The rigid-body dynamics of an `N`-joint serial arm (paper eq. 1):
 /// M(q) q̈ + C(q, q̇) q̇ + g(q) = τ.
 ///
-/// Units: `q` [rad] for revolute and [m] for prismatic joints, `qd` [rad/s] or [m/s]; forces
-/// and torques [N] or [N·m]; energies [J]. Gravity is the description's vector in the base frame.
+/// Units: `q` \[rad\] for revolute and \[m\] for prismatic joints, `qd` \[rad/s\] or \[m/s\]; forces
+/// and torques \[N\] or \[N·m\]; energies \[J\]. Gravity is the description's vector in the base frame.
 ///
 /// The methods never allocate. Non-finite inputs give non-finite outputs; they never panic.
 pub trait DynamicsModel<const N: usize> {
@@ -60,7 +60,7 @@ pub struct Mcgt<const N: usize> {
     pub c: [[f64; N]; N],
     /// Gravity torque g(q).
     pub g: [f64; N],
-    /// Kinetic energy T [J].
+    /// Kinetic energy T \[J\].
     pub t: f64,
 }
 

@@ -41,21 +41,21 @@ const C4: f64 = f64::from_bits(0xBE927E4F_809C52AD);
 const C5: f64 = f64::from_bits(0x3E21EE9E_BDB4B1C4);
 const C6: f64 = f64::from_bits(0xBDA8FAE9_BE8838D4);
 
-/// `(sin x, cos x)` of `x` [rad], within 1 ulp.
+/// `(sin x, cos x)` of `x` \[rad\], within 1 ulp.
 #[inline(always)]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     let ([s], [c]) = sin_cos_lanes([x]);
     (s, c)
 }
 
-/// `([sin a, sin b], [cos a, cos b])` of `[a, b]` [rad], within 1 ulp: the two angles go
+/// `([sin a, sin b], [cos a, cos b])` of `[a, b]` \[rad\], within 1 ulp: the two angles go
 /// through the same operations side by side, which the compiler packs into SIMD lanes.
 #[inline(always)]
 pub fn sin_cos2(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
     sin_cos_lanes(x)
 }
 
-/// `(sin, cos)` of four angles [rad], lane by lane, within 1 ulp: as [`sin_cos2`], with the
+/// `(sin, cos)` of four angles \[rad\], lane by lane, within 1 ulp: as [`sin_cos2`], with the
 /// latency of one call for all four.
 #[inline(always)]
 pub fn sin_cos4(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {

@@ -23,7 +23,7 @@ pub struct CompareArgs {
     /// Output folder.
     #[arg(long, value_name = "DIR", default_value = "out/compare")]
     pub out: PathBuf,
-    /// Arming delay of the second run of each case [s] [default: 0.25, the start-up stretch
+    /// Arming delay of the second run of each case \[s\] [default: 0.25, the start-up stretch
     /// the reports leave out].
     #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
     pub arming_delay: Option<String>,
@@ -32,7 +32,7 @@ pub struct CompareArgs {
     pub model: String,
 }
 
-/// Runs one case with the arming delay `arming` [s] and bias compensation on.
+/// Runs one case with the arming delay `arming` \[s\] and bias compensation on.
 fn run_case(setup: &Setup, case: &Case, arming: f64) -> anyhow::Result<RunOutcome<3>> {
     let mut scenario = Scenario::load(case.scenario)?;
     scenario.detection.detector = case.detector;

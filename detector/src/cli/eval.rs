@@ -11,10 +11,10 @@ use serde::Serialize;
 /// Arguments of `detector eval`.
 #[derive(Debug, clap::Args)]
 pub struct EvalArgs {
-    /// Joint positions q, comma-separated, one per joint [rad or m] (default: all zero).
+    /// Joint positions q, comma-separated, one per joint \[rad or m\] (default: all zero).
     #[arg(long, value_name = "Q1,Q2,..", allow_hyphen_values = true)]
     q: Option<String>,
-    /// Joint velocities q̇, comma-separated, one per joint [rad/s or m/s] (default: all zero).
+    /// Joint velocities q̇, comma-separated, one per joint \[rad/s or m/s\] (default: all zero).
     #[arg(long, value_name = "D1,D2,..", allow_hyphen_values = true)]
     qd: Option<String>,
     /// A built-in robot (elbow3r) or the path of a robot description file (.toml).

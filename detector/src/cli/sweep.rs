@@ -38,7 +38,7 @@ pub struct SweepArgs {
     /// scenario file; every grid point is this scenario with the grid's values.
     #[arg(default_value = "ideal")]
     pub scenario: String,
-    /// Thresholds ρ of the energy residual [W].
+    /// Thresholds ρ of the energy residual \[W\].
     #[arg(
         long,
         value_name = "LIST",
@@ -57,11 +57,11 @@ pub struct SweepArgs {
     /// scenario or calibrated; ρ does not apply), combined (either).
     #[arg(long, value_name = "LIST", default_value = "energy,combined")]
     pub detectors: String,
-    /// Standard deviations of the Gaussian noise on every measured q [rad] [default: the
+    /// Standard deviations of the Gaussian noise on every measured q \[rad\] [default: the
     /// scenario's].
     #[arg(long, value_name = "LIST", allow_hyphen_values = true)]
     pub noise: Option<String>,
-    /// Encoder resolutions [counts per revolution]: whole numbers, powers like 2^18, or
+    /// Encoder resolutions \[counts per revolution\]: whole numbers, powers like 2^18, or
     /// `exact` [default: the scenario's].
     #[arg(long, value_name = "LIST", allow_hyphen_values = true)]
     pub encoder_counts: Option<String>,
@@ -73,7 +73,7 @@ pub struct SweepArgs {
         allow_hyphen_values = true
     )]
     pub mass_scales: String,
-    /// Sample rates of the controller, estimators and residuals [Hz] [default: the scenario's].
+    /// Sample rates of the controller, estimators and residuals \[Hz\] [default: the scenario's].
     #[arg(long, value_name = "LIST", allow_hyphen_values = true)]
     pub sample_rates: Option<String>,
     /// Seed of the sensor noise, the same for every grid point [default: the scenario's].

@@ -19,9 +19,9 @@ use std::str::FromStr;
 /// What a joint-velocity estimator is given at one sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Measurement<const N: usize> {
-    /// Joint positions from the encoders [rad].
+    /// Joint positions from the encoders \[rad\].
     pub q: [f64; N],
-    /// The plant's true joint velocity [rad/s]. Only [`TrueVelocity`] reads it: it is the
+    /// The plant's true joint velocity \[rad/s\]. Only [`TrueVelocity`] reads it: it is the
     /// reference an estimator is judged against, not a sensor.
     pub qd_true: [f64; N],
 }
@@ -34,12 +34,12 @@ pub trait VelocityEstimator<const N: usize> {
     /// Forgets the past: the next [`estimate`](Self::estimate) is the first sample.
     fn reset(&mut self);
 
-    /// The estimate q̇̂ [rad/s] at a new sample, `dt` [s] after the previous one (ignored on
+    /// The estimate q̇̂ \[rad/s\] at a new sample, `dt` \[s\] after the previous one (ignored on
     /// the first sample).
     fn estimate(&mut self, measurement: &Measurement<N>, dt: f64) -> [f64; N];
 
     /// Hands the estimator what the cycle computed at this sample: the nominal model's terms
-    /// at (q, q̇̂) and the total joint torque τ_tot [N·m] that acts until the next sample
+    /// at (q, q̇̂) and the total joint torque τ_tot \[N·m\] that acts until the next sample
     /// (commanded torque plus the external-torque estimate). Estimators that do not use a
     /// model ignore it.
     fn input(
@@ -114,7 +114,7 @@ pub enum Estimator<const N: usize> {
 }
 
 impl<const N: usize> Estimator<N> {
-    /// The estimator `kind`; `k0` [1/s] is the observer's gain (unused by the others).
+    /// The estimator `kind`; `k0` \[1/s\] is the observer's gain (unused by the others).
     pub fn new(kind: EstimatorKind, k0: f64) -> Result<Self, GainError> {
         Ok(match kind {
             EstimatorKind::Observer => Estimator::Observer(ReducedOrderObserver::new(k0)?),

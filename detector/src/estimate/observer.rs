@@ -24,21 +24,21 @@ use crate::linalg::{NotPositiveDefinite, cholesky_solve, mat_vec};
 use crate::residual::GainError;
 use dynamics::Mcgt;
 
-/// The reduced-order observer with gain k₀ [1/s].
+/// The reduced-order observer with gain k₀ \[1/s\].
 #[derive(Debug, Clone)]
 pub struct ReducedOrderObserver<const N: usize> {
     k0: f64,
-    /// Observer state z = x̂₂ − k₀ y [rad/s], `None` before the first sample.
+    /// Observer state z = x̂₂ − k₀ y \[rad/s\], `None` before the first sample.
     z: Option<[f64; N]>,
-    /// The latest estimate x̂₂ [rad/s].
+    /// The latest estimate x̂₂ \[rad/s\].
     qd_hat: [f64; N],
-    /// The model acceleration a = M⁻¹(τ_tot − C x̂₂ − g) [rad/s²] given by the latest
+    /// The model acceleration a = M⁻¹(τ_tot − C x̂₂ − g) \[rad/s²\] given by the latest
     /// [`input`](VelocityEstimator::input), used on the next interval.
     acceleration: [f64; N],
 }
 
 impl<const N: usize> ReducedOrderObserver<N> {
-    /// An observer with gain `k0` = k₀ [1/s] (eq. 23 gives a value that guarantees convergence
+    /// An observer with gain `k0` = k₀ \[1/s\] (eq. 23 gives a value that guarantees convergence
     /// for ‖q̇‖ ≤ v_max and ‖ε‖ < η).
     pub fn new(k0: f64) -> Result<Self, GainError> {
         Ok(ReducedOrderObserver {
@@ -49,7 +49,7 @@ impl<const N: usize> ReducedOrderObserver<N> {
         })
     }
 
-    /// The gain k₀ [1/s].
+    /// The gain k₀ \[1/s\].
     pub fn gain(&self) -> f64 {
         self.k0
     }

@@ -5,12 +5,12 @@ use dynamics::description::{Joint, JointKind};
 
 use super::KinematicsError;
 
-/// A homogeneous transform: rotation by rows and translation [m].
+/// A homogeneous transform: rotation by rows and translation \[m\].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Transform {
     /// Rotation matrix, rows of the 3×3 block.
     pub rotation: [[f64; 3]; 3],
-    /// Translation [m].
+    /// Translation \[m\].
     pub translation: [f64; 3],
 }
 
@@ -37,7 +37,7 @@ impl Transform {
     }
 }
 
-/// The DH transform `A_i` of one joint at joint value `q` [rad or m].
+/// The DH transform `A_i` of one joint at joint value `q` \[rad or m\].
 pub fn joint_transform(joint: &Joint, q: f64) -> Transform {
     let (theta, d) = match joint.kind {
         JointKind::Revolute => (q + joint.theta.radians(), joint.d),
@@ -56,7 +56,7 @@ pub fn joint_transform(joint: &Joint, q: f64) -> Transform {
 }
 
 /// The pose of the last DH frame in the base frame, `A_1 ⋯ A_n`, at joint values `q`
-/// (one per joint, [rad] or [m]). Allocation-free.
+/// (one per joint, \[rad\] or \[m\]). Allocation-free.
 pub fn forward(joints: &[Joint], q: &[f64]) -> Result<Transform, KinematicsError> {
     if q.len() != joints.len() {
         return Err(KinematicsError::JointValues {

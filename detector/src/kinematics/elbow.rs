@@ -5,7 +5,7 @@ use dynamics::trig::sin_cos4;
 
 use super::KinematicsError;
 
-/// Absolute tolerance on the DH lengths [m] and on sines/cosines of the DH twists when a
+/// Absolute tolerance on the DH lengths \[m\] and on sines/cosines of the DH twists when a
 /// description is checked for the elbow geometry.
 const GEOMETRY_TOLERANCE: f64 = 1e-12;
 
@@ -17,15 +17,15 @@ const GEOMETRY_TOLERANCE: f64 = 1e-12;
 /// p = (cos θ₁ u, sin θ₁ u, d₁ + sin α₁ · v) in the base frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ElbowArm {
-    /// Shoulder height d₁ [m].
+    /// Shoulder height d₁ \[m\].
     pub(super) d1: f64,
-    /// Upper-arm length a₂ [m].
+    /// Upper-arm length a₂ \[m\].
     pub(super) a2: f64,
-    /// Forearm length a₃ [m].
+    /// Forearm length a₃ \[m\].
     pub(super) a3: f64,
     /// sin α₁, +1 or −1.
     pub(super) twist_sign: f64,
-    /// Joint offsets: θᵢ = qᵢ + offsetᵢ [rad].
+    /// Joint offsets: θᵢ = qᵢ + offsetᵢ \[rad\].
     pub(super) offsets: [f64; 3],
 }
 
@@ -39,9 +39,9 @@ pub(super) struct Trig {
     pub(super) s23: f64,
     /// cos(θ₂ + θ₃).
     pub(super) c23: f64,
-    /// Horizontal reach u = a₂ cos θ₂ + a₃ cos(θ₂ + θ₃) [m].
+    /// Horizontal reach u = a₂ cos θ₂ + a₃ cos(θ₂ + θ₃) \[m\].
     pub(super) u: f64,
-    /// Height above the shoulder in the arm plane, v = a₂ sin θ₂ + a₃ sin(θ₂ + θ₃) [m].
+    /// Height above the shoulder in the arm plane, v = a₂ sin θ₂ + a₃ sin(θ₂ + θ₃) \[m\].
     pub(super) v: f64,
 }
 
@@ -100,12 +100,12 @@ impl ElbowArm {
     }
 
     /// Distance range from the shoulder (origin of DH frame 1) that the tip reaches,
-    /// `(|a₂ − a₃|, a₂ + a₃)` [m].
+    /// `(|a₂ − a₃|, a₂ + a₃)` \[m\].
     pub fn reach(&self) -> (f64, f64) {
         ((self.a2 - self.a3).abs(), self.a2 + self.a3)
     }
 
-    /// The shoulder: origin of DH frame 1, `(0, 0, d₁)` [m] in the base frame.
+    /// The shoulder: origin of DH frame 1, `(0, 0, d₁)` \[m\] in the base frame.
     pub fn shoulder(&self) -> [f64; 3] {
         [0.0, 0.0, self.d1]
     }
@@ -128,8 +128,8 @@ impl ElbowArm {
         }
     }
 
-    /// Forward kinematics p(q): the end effector (tip of link 3) [m] in the base frame, at
-    /// joint angles `q` [rad].
+    /// Forward kinematics p(q): the end effector (tip of link 3) \[m\] in the base frame, at
+    /// joint angles `q` \[rad\].
     pub fn forward(&self, q: &[f64; 3]) -> [f64; 3] {
         let t = self.trig(q);
         [t.c1 * t.u, t.s1 * t.u, self.d1 + self.twist_sign * t.v]

@@ -79,7 +79,7 @@ impl fmt::Display for Branch {
 }
 
 impl ElbowArm {
-    /// The joint angles q [rad], each in (−π, π], that put the end effector at `p` [m]
+    /// The joint angles q \[rad\], each in (−π, π], that put the end effector at `p` \[m\]
     /// (base frame) on `branch`. At the boundary of the workspace the two elbow branches
     /// coincide. Errors: a non-finite target, a target out of reach, a target on the axis
     /// of joint 1 (q₁ undetermined).
@@ -87,8 +87,8 @@ impl ElbowArm {
         Ok(self.inverse_with_trig(p, branch)?.0)
     }
 
-    /// The joint motion q [rad], q̇ [rad/s], q̈ [rad/s²] that moves the end effector through
-    /// `p` [m] with velocity `v` [m/s] and acceleration `a` [m/s²] (base frame) on `branch`:
+    /// The joint motion q \[rad\], q̇ \[rad/s\], q̈ \[rad/s²\] that moves the end effector through
+    /// `p` \[m\] with velocity `v` \[m/s\] and acceleration `a` \[m/s²\] (base frame) on `branch`:
     /// q by [`ElbowArm::inverse`], q̇ = J⁻¹v, q̈ = J⁻¹(a − J̇q̇). Fails like
     /// [`ElbowArm::inverse`], and with [`KinematicsError::Singular`] when the inverse
     /// condition number of J(q) is below `min_inverse_condition`. Allocation-free; the
@@ -180,7 +180,7 @@ impl ElbowArm {
         Ok((q, trig))
     }
 
-    /// All four inverse-kinematics solutions of `p` [m], in the order of [`Branch::ALL`].
+    /// All four inverse-kinematics solutions of `p` \[m\], in the order of [`Branch::ALL`].
     pub fn inverse_all(&self, p: &[f64; 3]) -> Result<[[f64; 3]; 4], KinematicsError> {
         let mut solutions = [[0.0; 3]; 4];
         for (solution, branch) in solutions.iter_mut().zip(Branch::ALL) {
@@ -189,7 +189,7 @@ impl ElbowArm {
         Ok(solutions)
     }
 
-    /// The inverse-kinematics branch that configuration `q` [rad] lies on; an error at (or
+    /// The inverse-kinematics branch that configuration `q` \[rad\] lies on; an error at (or
     /// within an inverse condition number of 1e-9 of) a singularity, where it is undefined, or
     /// for a non-finite `q`.
     pub fn branch(&self, q: &[f64; 3]) -> Result<Branch, KinematicsError> {

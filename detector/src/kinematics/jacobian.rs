@@ -11,31 +11,31 @@ use super::elbow::Trig;
 use super::{ElbowArm, KinematicsError};
 
 impl ElbowArm {
-    /// Position Jacobian J(q) = ∂p/∂q [m/rad] in the base frame, at joint angles `q` [rad].
+    /// Position Jacobian J(q) = ∂p/∂q \[m/rad\] in the base frame, at joint angles `q` \[rad\].
     pub fn jacobian(&self, q: &[f64; 3]) -> [[f64; 3]; 3] {
         self.jacobian_at(&self.trig(q))
     }
 
-    /// Time derivative J̇(q, q̇) of the position Jacobian [m/(rad·s)], at joint angles `q` [rad]
-    /// and joint velocities `qd` [rad/s]; J̇ q̇ is the velocity-dependent part of the
+    /// Time derivative J̇(q, q̇) of the position Jacobian \[m/(rad·s)\], at joint angles `q` \[rad\]
+    /// and joint velocities `qd` \[rad/s\]; J̇ q̇ is the velocity-dependent part of the
     /// end-effector acceleration p̈ = J q̈ + J̇ q̇.
     pub fn jacobian_derivative(&self, q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
         self.jacobian_derivative_at(&self.trig(q), qd)
     }
 
-    /// Inverse condition number σ_min(J)/σ_max(J) of the Jacobian at `q` [rad]: 1 for an
+    /// Inverse condition number σ_min(J)/σ_max(J) of the Jacobian at `q` \[rad\]: 1 for an
     /// isotropic configuration, 0 at a singularity. Dimensionless (every column is in m/rad).
     pub fn inverse_condition(&self, q: &[f64; 3]) -> f64 {
         self.inverse_condition_at(&self.trig(q))
     }
 
-    /// Singular values of the Jacobian at `q` [rad], largest first [m/rad]: |u| and those of
+    /// Singular values of the Jacobian at `q` \[rad\], largest first \[m/rad\]: |u| and those of
     /// the planar block P.
     pub fn singular_values(&self, q: &[f64; 3]) -> [f64; 3] {
         self.singular_values_at(&self.trig(q))
     }
 
-    /// The configuration `q` [rad] with its trigonometry evaluated once, for several
+    /// The configuration `q` \[rad\] with its trigonometry evaluated once, for several
     /// Jacobian computations at the same joint angles.
     pub fn configuration(&self, q: &[f64; 3]) -> Configuration {
         Configuration {
@@ -44,8 +44,8 @@ impl ElbowArm {
         }
     }
 
-    /// Solves J(q) x = b for x, e.g. joint velocities [rad/s] from an end-effector velocity
-    /// `b` [m/s]. Fails with [`KinematicsError::Singular`] when the inverse condition number
+    /// Solves J(q) x = b for x, e.g. joint velocities \[rad/s\] from an end-effector velocity
+    /// `b` \[m/s\]. Fails with [`KinematicsError::Singular`] when the inverse condition number
     /// at `q` is below `min_inverse_condition`, with [`KinematicsError::NonFinite`] when `q`
     /// or `b` is not finite.
     pub fn solve_jacobian(
@@ -119,7 +119,7 @@ impl ElbowArm {
         values
     }
 
-    /// Largest and smallest singular values of the planar block P [m/rad].
+    /// Largest and smallest singular values of the planar block P \[m/rad\].
     fn planar_singular_values(&self, t: &Trig) -> (f64, f64) {
         let frobenius2 = t.u * t.u + t.v * t.v + self.a3 * self.a3;
         let det = (self.a2 * self.a3 * t.s3).abs();
@@ -185,18 +185,18 @@ pub struct Configuration {
 }
 
 impl Configuration {
-    /// Position Jacobian J [m/rad] in the base frame ([`ElbowArm::jacobian`]).
+    /// Position Jacobian J \[m/rad\] in the base frame ([`ElbowArm::jacobian`]).
     pub fn jacobian(&self) -> [[f64; 3]; 3] {
         self.arm.jacobian_at(&self.trig)
     }
 
-    /// Singular values of J [m/rad], largest first ([`ElbowArm::singular_values`]).
+    /// Singular values of J \[m/rad\], largest first ([`ElbowArm::singular_values`]).
     pub fn singular_values(&self) -> [f64; 3] {
         self.arm.singular_values_at(&self.trig)
     }
 
-    /// The solution x of Jᵀ x = b, e.g. the end-effector force [N] (base frame) of the joint
-    /// torque `b` [N·m], by the block structure of J. Non-finite at a singularity (smallest
+    /// The solution x of Jᵀ x = b, e.g. the end-effector force \[N\] (base frame) of the joint
+    /// torque `b` \[N·m\], by the block structure of J. Non-finite at a singularity (smallest
     /// singular value 0); check [`Configuration::singular_values`] first.
     pub fn solve_jacobian_transpose(&self, b: &[f64; 3]) -> [f64; 3] {
         self.arm.solve_transpose_at(&self.trig, b)

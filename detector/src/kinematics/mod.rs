@@ -2,7 +2,7 @@
 //! Jacobian and its time derivative, and the closed-form inverse kinematics with its four
 //! branches; a generic DH forward kinematics for any description checks the closed forms.
 //!
-//! Frames and units: positions [m] in the base frame, joint angles [rad], the end effector is
+//! Frames and units: positions \[m\] in the base frame, joint angles \[rad\], the end effector is
 //! the origin of DH frame 3 (the tip of link 3).
 
 use std::f64::consts::PI;
@@ -16,7 +16,7 @@ pub use elbow::ElbowArm;
 pub use inverse::{Branch, Elbow, Shoulder};
 pub use jacobian::Configuration;
 
-/// The angle `x` [rad] wrapped into (−π, π].
+/// The angle `x` \[rad\] wrapped into (−π, π].
 pub fn wrap_angle(x: f64) -> f64 {
     let y = x.rem_euclid(2.0 * PI);
     if y > PI { y - 2.0 * PI } else { y }
@@ -25,11 +25,11 @@ pub fn wrap_angle(x: f64) -> f64 {
 /// A joint position, velocity and acceleration at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct JointMotion {
-    /// q [rad], each in (−π, π] when it comes from the inverse kinematics.
+    /// q \[rad\], each in (−π, π] when it comes from the inverse kinematics.
     pub q: [f64; 3],
-    /// q̇ [rad/s].
+    /// q̇ \[rad/s\].
     pub qd: [f64; 3],
-    /// q̈ [rad/s²].
+    /// q̈ \[rad/s²\].
     pub qdd: [f64; 3],
 }
 
@@ -76,13 +76,13 @@ pub enum KinematicsError {
         "target position {p:?} m is out of reach: its distance from the shoulder is {distance:.6} m, the arm reaches from {min:.6} to {max:.6} m"
     )]
     Unreachable {
-        /// The target [m], base frame.
+        /// The target \[m\], base frame.
         p: [f64; 3],
-        /// Distance from the shoulder (origin of DH frame 1) [m].
+        /// Distance from the shoulder (origin of DH frame 1) \[m\].
         distance: f64,
-        /// Innermost reachable distance |a₂ − a₃| [m].
+        /// Innermost reachable distance |a₂ − a₃| \[m\].
         min: f64,
-        /// Outermost reachable distance a₂ + a₃ [m].
+        /// Outermost reachable distance a₂ + a₃ \[m\].
         max: f64,
     },
     /// An inverse-kinematics target lies on the axis of joint 1, where q₁ is undetermined.
@@ -90,7 +90,7 @@ pub enum KinematicsError {
         "target position {p:?} m lies on the axis of joint 1: the shoulder angle is undetermined"
     )]
     OnShoulderAxis {
-        /// The target [m], base frame.
+        /// The target \[m\], base frame.
         p: [f64; 3],
     },
     /// A configuration is (nearly) singular: the Jacobian cannot be inverted, or the
@@ -99,7 +99,7 @@ pub enum KinematicsError {
         "configuration q = {q:?} rad is singular: inverse condition number of the Jacobian {inverse_condition:.3e} (smallest over largest singular value), the limit is {limit:.3e}"
     )]
     Singular {
-        /// The configuration [rad].
+        /// The configuration \[rad\].
         q: [f64; 3],
         /// σ_min(J)/σ_max(J), 0 at a singularity, 1 at best.
         inverse_condition: f64,

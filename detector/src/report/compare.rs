@@ -59,8 +59,8 @@ pub struct CaseResult {
     pub armed: Summary,
 }
 
-/// "n + m": incorrect events before `startup_end` [s] and after it, the later ones listed
-/// with their start [s] and phase.
+/// "n + m": incorrect events before `startup_end` \[s\] and after it, the later ones listed
+/// with their start \[s\] and phase.
 fn false_alarms(summary: &Summary) -> String {
     let incorrect = summary.events.iter().filter(|e| !e.event.correct);
     let (early, late): (Vec<_>, Vec<_>) =
@@ -81,7 +81,7 @@ fn optional(value: Option<f64>) -> String {
 }
 
 /// Which pushes were detected, when, and the incorrect detections, with the arming delay
-/// `arming` [s] of the armed runs. Markdown.
+/// `arming` \[s\] of the armed runs. Markdown.
 pub fn detection_table(results: &[CaseResult], arming: f64) -> String {
     let mut out = String::new();
     let push_names: Vec<String> = results

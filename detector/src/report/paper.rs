@@ -30,9 +30,9 @@ pub struct Variant {
 pub struct AlarmWindow {
     /// How the paper says it.
     pub text: &'static str,
-    /// From [s].
+    /// From \[s\].
     pub from: f64,
-    /// To [s] (exclusive).
+    /// To \[s\] (exclusive).
     pub to: f64,
     /// Fewest incorrect detections the paper shows there.
     pub at_least: usize,

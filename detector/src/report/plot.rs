@@ -260,8 +260,8 @@ fn time_range<const N: usize>(rows: &[Row<N>]) -> Range<f64> {
     0.0..end
 }
 
-/// Fig. 3: the velocity-estimation error ε = q̇ − q̇̂ per joint [rad/s], one panel per run
-/// (`title`, rows). The y range is set by the error after the start-up (t ≥ `settle` [s]);
+/// Fig. 3: the velocity-estimation error ε = q̇ − q̇̂ per joint \[rad/s\], one panel per run
+/// (`title`, rows). The y range is set by the error after the start-up (t ≥ `settle` \[s\]);
 /// the start-up error, larger, is clipped and its peak noted in the title.
 pub fn velocity_error_svg<const N: usize>(
     runs: &[(String, &[Row<N>])],
@@ -301,9 +301,9 @@ pub fn velocity_error_svg<const N: usize>(
     render("velocity_error", &panels, &t_range, phases)
 }
 
-/// Figs. 4/5/8: p_ee [m], f_ext [N], σ [W] with ±ρ and a star at each event's start (green:
-/// correct, black: incorrect), and P_ext [W]. σ's y range is set by σ after the start-up
-/// (t ≥ `settle` [s]) and by ±2ρ; a larger start-up peak is clipped and noted in the title.
+/// Figs. 4/5/8: p_ee \[m\], f_ext \[N\], σ \[W\] with ±ρ and a star at each event's start (green:
+/// correct, black: incorrect), and P_ext \[W\]. σ's y range is set by σ after the start-up
+/// (t ≥ `settle` \[s\]) and by ±2ρ; a larger start-up peak is clipped and noted in the title.
 pub fn detection_svg<const N: usize>(
     title: &str,
     rows: &[Row<N>],
@@ -393,10 +393,10 @@ pub fn detection_svg<const N: usize>(
     render("detection", &panels, &t_range, phases)
 }
 
-/// The momentum residual rᵢ [N·m] of each joint with its thresholds ±ρᵢ, one panel per joint,
+/// The momentum residual rᵢ \[N·m\] of each joint with its thresholds ±ρᵢ, one panel per joint,
 /// and a star at each event's start (green: correct, black: incorrect), the figure of the
 /// momentum and combined detectors. The y ranges are set by r after the start-up
-/// (t ≥ `settle` [s]) and by ±2ρᵢ; a larger start-up peak is clipped and noted in the title.
+/// (t ≥ `settle` \[s\]) and by ±2ρᵢ; a larger start-up peak is clipped and noted in the title.
 pub fn momentum_residual_svg<const N: usize>(
     title: &str,
     rows: &[Row<N>],
@@ -442,9 +442,9 @@ pub fn momentum_residual_svg<const N: usize>(
     render("momentum", &panels, &t_range, phases)
 }
 
-/// The estimated end-effector force f̂ = (Jᵀ)⁺ r against the applied f_ext [N], one panel per
+/// The estimated end-effector force f̂ = (Jᵀ)⁺ r against the applied f_ext \[N\], one panel per
 /// base axis, with the bias-compensated f̂ too when `compensated` is given. The y ranges are
-/// set by the values after the start-up (t ≥ `settle` [s]); the start-up peak of f̂, larger,
+/// set by the values after the start-up (t ≥ `settle` \[s\]); the start-up peak of f̂, larger,
 /// is clipped and noted in the title.
 pub fn force_estimate_svg<const N: usize>(
     title: &str,

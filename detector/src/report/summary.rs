@@ -32,12 +32,12 @@ pub struct EventSummary {
     pub identification: EventIdentification,
 }
 
-/// Statistics of the velocity-estimation error ‖q̇ − q̇̂‖ [rad/s] over a stretch of samples.
+/// Statistics of the velocity-estimation error ‖q̇ − q̇̂‖ \[rad/s\] over a stretch of samples.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ErrorStats {
-    /// Root mean square of ‖ε‖ [rad/s].
+    /// Root mean square of ‖ε‖ \[rad/s\].
     pub rms: f64,
-    /// Largest ‖ε‖ [rad/s].
+    /// Largest ‖ε‖ \[rad/s\].
     pub max: f64,
 }
 
@@ -52,29 +52,29 @@ pub struct Summary {
     pub detector: String,
     /// Dynamics model used by the controller, observer and residuals.
     pub model: String,
-    /// Threshold ρ [W].
+    /// Threshold ρ \[W\].
     pub threshold: f64,
-    /// Momentum thresholds ρᵢ [N·m] (momentum and combined detectors, and isolation); null
+    /// Momentum thresholds ρᵢ \[N·m\] (momentum and combined detectors, and isolation); null
     /// for an energy run whose scenario gives none.
     pub momentum_thresholds: Option<Vec<f64>>,
     /// How they were calibrated on a force-free run; absent when the scenario gives them.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub momentum_calibration: Option<MomentumCalibration>,
-    /// Time after t = 0 during which the detector is silent [s].
+    /// Time after t = 0 during which the detector is silent \[s\].
     pub arming_delay: f64,
     /// Whether the events' joints and forces are bias-compensated.
     pub bias_compensation: bool,
-    /// Controller sample rate [Hz].
+    /// Controller sample rate \[Hz\].
     pub sample_rate_hz: f64,
     /// Plant mass scale (true masses ÷ nominal).
     pub mass_scale: f64,
-    /// Energy residual gain k_σ [1/s].
+    /// Energy residual gain k_σ \[1/s\].
     pub k_sigma: f64,
-    /// Observer gain k₀ [1/s] (reported for every estimator; only the observer uses it).
+    /// Observer gain k₀ \[1/s\] (reported for every estimator; only the observer uses it).
     pub k0: f64,
-    /// The joint encoders: resolution [counts/rev] (`null`: exact), noise [rad] and its seed.
+    /// The joint encoders: resolution \[counts/rev\] (`null`: exact), noise \[rad\] and its seed.
     pub sensor: SensorSection,
-    /// Duration [s].
+    /// Duration \[s\].
     pub duration: f64,
     /// Every applied force and its outcome.
     pub pushes: Vec<PushSummary>,
@@ -84,17 +84,17 @@ pub struct Summary {
     pub false_alarms: usize,
     /// Number of pushes not detected.
     pub missed: usize,
-    /// RMS of ‖q̇ − q̇̂‖ over the whole run [rad/s].
+    /// RMS of ‖q̇ − q̇̂‖ over the whole run \[rad/s\].
     pub velocity_error_rms: f64,
-    /// Largest ‖q̇ − q̇̂‖ over the whole run [rad/s] (the start-up error when x̂₂(0) = 0).
+    /// Largest ‖q̇ − q̇̂‖ over the whole run \[rad/s\] (the start-up error when x̂₂(0) = 0).
     pub velocity_error_max: f64,
     /// The same after the start-up, from `startup_end` on.
     pub velocity_error_after_startup: ErrorStats,
-    /// End of the start-up stretch [s] excluded above.
+    /// End of the start-up stretch \[s\] excluded above.
     pub startup_end: f64,
 }
 
-/// Error statistics over the rows with t ≥ `from` [s].
+/// Error statistics over the rows with t ≥ `from` \[s\].
 pub fn velocity_error<const N: usize>(outcome: &RunOutcome<N>, from: f64) -> ErrorStats {
     let errors = outcome.rows.iter().filter(|r| r.t >= from).map(|r| {
         let e: f64 = (0..N).map(|i| (r.qd[i] - r.qd_hat[i]).powi(2)).sum();
@@ -114,7 +114,7 @@ pub fn velocity_error<const N: usize>(outcome: &RunOutcome<N>, from: f64) -> Err
 }
 
 impl Summary {
-    /// The summary of a run; `startup_end` [s] bounds the start-up stretch excluded from
+    /// The summary of a run; `startup_end` \[s\] bounds the start-up stretch excluded from
     /// [`velocity_error_after_startup`](Self::velocity_error_after_startup).
     pub fn of<const N: usize>(outcome: &RunOutcome<N>, startup_end: f64) -> Summary {
         let whole = velocity_error(outcome, f64::NEG_INFINITY);

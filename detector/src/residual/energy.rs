@@ -7,14 +7,14 @@ use super::{GainError, check_gain};
 use crate::linalg::dot;
 use dynamics::DynamicsModel;
 
-/// The streaming energy residual σ [W] with gain k_σ [1/s].
+/// The streaming energy residual σ \[W\] with gain k_σ \[1/s\].
 #[derive(Debug, Clone)]
 pub struct EnergyResidual<const N: usize> {
     k_sigma: f64,
     sigma: f64,
-    /// ∫ (q̇̂ᵀ(τ_m − ĝ) + σ) ds from the first sample to the latest [J].
+    /// ∫ (q̇̂ᵀ(τ_m − ĝ) + σ) ds from the first sample to the latest \[J\].
     integral: f64,
-    /// T̂ at the first sample [J].
+    /// T̂ at the first sample \[J\].
     initial_kinetic_energy: f64,
     /// The previous sample's q̇̂ and ĝ, `None` before the first sample.
     previous: Option<Previous<N>>,
@@ -27,7 +27,7 @@ struct Previous<const N: usize> {
 }
 
 impl<const N: usize> EnergyResidual<N> {
-    /// A residual with gain `k_sigma` = k_σ [1/s] (its filter's time constant is 1/k_σ).
+    /// A residual with gain `k_sigma` = k_σ \[1/s\] (its filter's time constant is 1/k_σ).
     pub fn new(k_sigma: f64) -> Result<Self, GainError> {
         Ok(EnergyResidual {
             k_sigma: check_gain("k_sigma", k_sigma)?,
@@ -38,12 +38,12 @@ impl<const N: usize> EnergyResidual<N> {
         })
     }
 
-    /// The gain k_σ [1/s].
+    /// The gain k_σ \[1/s\].
     pub fn gain(&self) -> f64 {
         self.k_sigma
     }
 
-    /// The latest σ [W].
+    /// The latest σ \[W\].
     pub fn value(&self) -> f64 {
         self.sigma
     }
@@ -55,10 +55,10 @@ impl<const N: usize> EnergyResidual<N> {
         self.previous = None;
     }
 
-    /// Advances σ to a new sample, evaluating T̂ and ĝ with `model`: `q` [rad] and `qd_hat`
-    /// [rad/s] are the measured position and the estimated velocity at the new sample,
-    /// `tau_held` [N·m] the commanded torque held over the interval `dt` [s] that ends there.
-    /// Returns σ [W].
+    /// Advances σ to a new sample, evaluating T̂ and ĝ with `model`: `q` \[rad\] and `qd_hat`
+    /// \[rad/s\] are the measured position and the estimated velocity at the new sample,
+    /// `tau_held` \[N·m\] the commanded torque held over the interval `dt` \[s\] that ends there.
+    /// Returns σ \[W\].
     pub fn step<M: DynamicsModel<N>>(
         &mut self,
         model: &M,
@@ -72,7 +72,7 @@ impl<const N: usize> EnergyResidual<N> {
     }
 
     /// Advances σ to a new sample from model terms already evaluated there:
-    /// `kinetic_energy` = T̂(q, q̇̂) [J] and `gravity` = ĝ(q) [N·m], with `qd_hat`, `tau_held`
+    /// `kinetic_energy` = T̂(q, q̇̂) \[J\] and `gravity` = ĝ(q) \[N·m\], with `qd_hat`, `tau_held`
     /// and `dt` as in [`step`](Self::step). On the first sample after [`reset`](Self::reset)
     /// it records T̂(0) and returns σ(0) = 0 (`tau_held` and `dt` are not used).
     ///

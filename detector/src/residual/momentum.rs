@@ -6,21 +6,21 @@
 use super::{GainError, check_gain};
 use dynamics::DynamicsModel;
 
-/// The streaming momentum residual r [N·m] with the diagonal gain K_r [1/s].
+/// The streaming momentum residual r \[N·m\] with the diagonal gain K_r \[1/s\].
 #[derive(Debug, Clone)]
 pub struct MomentumResidual<const N: usize> {
     k_r: [f64; N],
     r: [f64; N],
-    /// ∫ (τ_m − β̂ + r) ds from the first sample to the latest [N·m·s].
+    /// ∫ (τ_m − β̂ + r) ds from the first sample to the latest \[N·m·s\].
     integral: [f64; N],
-    /// p̂ at the first sample [N·m·s].
+    /// p̂ at the first sample \[N·m·s\].
     initial_momentum: [f64; N],
     /// The previous sample's β̂, `None` before the first sample.
     previous_beta: Option<[f64; N]>,
 }
 
 impl<const N: usize> MomentumResidual<N> {
-    /// A residual with the diagonal of K_r [1/s] (joint i's filter time constant is 1/K_r,i).
+    /// A residual with the diagonal of K_r \[1/s\] (joint i's filter time constant is 1/K_r,i).
     pub fn new(k_r: [f64; N]) -> Result<Self, GainError> {
         for (i, &k) in k_r.iter().enumerate() {
             check_gain(format!("k_r[{i}]"), k)?;
@@ -34,12 +34,12 @@ impl<const N: usize> MomentumResidual<N> {
         })
     }
 
-    /// The diagonal of K_r [1/s].
+    /// The diagonal of K_r \[1/s\].
     pub fn gain(&self) -> [f64; N] {
         self.k_r
     }
 
-    /// The latest r [N·m].
+    /// The latest r \[N·m\].
     pub fn value(&self) -> [f64; N] {
         self.r
     }
@@ -51,9 +51,9 @@ impl<const N: usize> MomentumResidual<N> {
         self.previous_beta = None;
     }
 
-    /// Advances r to a new sample, evaluating p̂ and β̂ with `model`: `q` [rad] and `qd_hat`
-    /// [rad/s] at the new sample, `tau_held` [N·m] the commanded torque held over the interval
-    /// `dt` [s] that ends there. Returns r [N·m].
+    /// Advances r to a new sample, evaluating p̂ and β̂ with `model`: `q` \[rad\] and `qd_hat`
+    /// \[rad/s\] at the new sample, `tau_held` \[N·m\] the commanded torque held over the interval
+    /// `dt` \[s\] that ends there. Returns r \[N·m\].
     pub fn step<M: DynamicsModel<N>>(
         &mut self,
         model: &M,
@@ -67,7 +67,7 @@ impl<const N: usize> MomentumResidual<N> {
     }
 
     /// Advances r to a new sample from model terms already evaluated there: `momentum` =
-    /// p̂ = M̂(q) q̇̂ [N·m·s] and `beta` = β̂(q, q̇̂) [N·m], with `tau_held` and `dt` as in
+    /// p̂ = M̂(q) q̇̂ \[N·m·s\] and `beta` = β̂(q, q̇̂) \[N·m\], with `tau_held` and `dt` as in
     /// [`step`](Self::step). On the first sample after [`reset`](Self::reset) it records p̂(0)
     /// and returns r(0) = 0.
     ///

@@ -21,14 +21,14 @@ pub struct AppliedForce {
     pub name: String,
     /// `pulse` or `ramp`.
     pub shape: ForceShape,
-    /// When the force begins [s].
+    /// When the force begins \[s\].
     pub start: f64,
-    /// When it ends [s] (it no longer acts at `end`).
+    /// When it ends \[s\] (it no longer acts at `end`).
     pub end: f64,
-    /// A pulse's force [N] in the base frame.
+    /// A pulse's force \[N\] in the base frame.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub force: Option<[f64; 3]>,
-    /// A ramp's rate of growth [N/s] in the base frame.
+    /// A ramp's rate of growth \[N/s\] in the base frame.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rate: Option<[f64; 3]>,
 }
@@ -114,7 +114,7 @@ impl AppliedForce {
         }
     }
 
-    /// Whether the force acts at `t` [s], taking the one-sided limit `side` at its ends.
+    /// Whether the force acts at `t` \[s\], taking the one-sided limit `side` at its ends.
     pub fn acts_at(&self, t: f64, side: Side) -> bool {
         match side {
             Side::After => self.start <= t && t < self.end,
@@ -122,7 +122,7 @@ impl AppliedForce {
         }
     }
 
-    /// The force [N] in the base frame at `t` [s] (zero outside its interval).
+    /// The force \[N\] in the base frame at `t` \[s\] (zero outside its interval).
     pub fn at(&self, t: f64, side: Side) -> [f64; 3] {
         if !self.acts_at(t, side) {
             return [0.0; 3];
@@ -165,7 +165,7 @@ impl ForceSchedule {
         &self.forces
     }
 
-    /// The total force f_ext [N] in the base frame at `t` [s].
+    /// The total force f_ext \[N\] in the base frame at `t` \[s\].
     pub fn at(&self, t: f64, side: Side) -> [f64; 3] {
         let mut total = [0.0; 3];
         for force in &self.forces {
@@ -177,7 +177,7 @@ impl ForceSchedule {
         total
     }
 
-    /// Whether any force acts at `t` [s] (right limit).
+    /// Whether any force acts at `t` \[s\] (right limit).
     pub fn any_acts_at(&self, t: f64) -> bool {
         self.forces.iter().any(|f| f.acts_at(t, Side::After))
     }

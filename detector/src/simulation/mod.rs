@@ -19,23 +19,23 @@ use crate::linalg::{all_finite, dot, norm};
 use crate::sensor::Encoders;
 use dynamics::DynamicsModel;
 
-/// A joint speed ‖q̇‖ [rad/s] above which a run is declared diverged: far beyond any motion
+/// A joint speed ‖q̇‖ \[rad/s\] above which a run is declared diverged: far beyond any motion
 /// of a real arm, so reaching it means the closed loop went unstable.
 pub const DIVERGENCE_SPEED: f64 = 1.0e3;
 
 /// The timing of a sampled run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Timing {
-    /// Controller sample rate f_s [Hz].
+    /// Controller sample rate f_s \[Hz\].
     pub sample_rate_hz: f64,
     /// RK4 steps of the plant per sample interval.
     pub plant_substeps: u32,
-    /// Duration of the run [s]; the last sample is the last one at or before it.
+    /// Duration of the run \[s\]; the last sample is the last one at or before it.
     pub duration: f64,
 }
 
 impl Timing {
-    /// The sample interval Δt = 1/f_s [s].
+    /// The sample interval Δt = 1/f_s \[s\].
     pub fn dt(&self) -> f64 {
         1.0 / self.sample_rate_hz
     }
@@ -46,7 +46,7 @@ impl Timing {
         (self.duration * self.sample_rate_hz + 1e-9).floor() as usize
     }
 
-    /// The instant of sample `k` [s], computed as k/f_s so that it lands exactly on times
+    /// The instant of sample `k` \[s\], computed as k/f_s so that it lands exactly on times
     /// written in a scenario.
     pub fn time(&self, k: usize) -> f64 {
         k as f64 / self.sample_rate_hz
@@ -56,29 +56,29 @@ impl Timing {
 /// Everything recorded at one sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Row<const N: usize> {
-    /// Time [s].
+    /// Time \[s\].
     pub t: f64,
-    /// True joint positions [rad].
+    /// True joint positions \[rad\].
     pub q: [f64; N],
-    /// True joint velocities [rad/s].
+    /// True joint velocities \[rad/s\].
     pub qd: [f64; N],
-    /// Estimated joint velocities [rad/s].
+    /// Estimated joint velocities \[rad/s\].
     pub qd_hat: [f64; N],
-    /// Desired joint positions [rad].
+    /// Desired joint positions \[rad\].
     pub q_d: [f64; N],
-    /// Commanded torque [N·m], held until the next sample.
+    /// Commanded torque \[N·m\], held until the next sample.
     pub tau_m: [f64; N],
-    /// External joint torque Jᵀ f_ext [N·m].
+    /// External joint torque Jᵀ f_ext \[N·m\].
     pub tau_ext: [f64; N],
-    /// External force at the end effector [N], base frame.
+    /// External force at the end effector \[N\], base frame.
     pub f_ext: [f64; 3],
-    /// End-effector position [m], base frame.
+    /// End-effector position \[m\], base frame.
     pub p_ee: [f64; 3],
-    /// Energy residual σ [W].
+    /// Energy residual σ \[W\].
     pub sigma: f64,
-    /// External power P_ext = q̇ᵀ τ_ext [W].
+    /// External power P_ext = q̇ᵀ τ_ext \[W\].
     pub p_ext: f64,
-    /// Momentum residual r [N·m].
+    /// Momentum residual r \[N·m\].
     pub r: [f64; N],
     /// Collision signal Π(σ) (eq. 25).
     pub collision: bool,
@@ -90,7 +90,7 @@ pub enum SimulationError {
     /// The state or an output became non-finite or absurdly fast.
     #[error("simulation diverged at t = {time:.4} s: {what}")]
     Diverged {
-        /// When it was noticed [s].
+        /// When it was noticed \[s\].
         time: f64,
         /// What was found.
         what: String,
@@ -98,7 +98,7 @@ pub enum SimulationError {
     /// The desired motion could not be mapped to joint space.
     #[error("desired motion undefined at t = {time:.4} s: {message}")]
     Reference {
-        /// When [s].
+        /// When \[s\].
         time: f64,
         /// The trajectory's error message.
         message: String,

@@ -11,13 +11,13 @@ use dynamics::DynamicsModel;
 /// Where an external force acts on the arm: the contact point's position and its linear
 /// velocity Jacobian, both in the base frame.
 pub trait ContactPoint<const N: usize> {
-    /// Position of the contact point [m] in the base frame.
+    /// Position of the contact point \[m\] in the base frame.
     fn position(&self, q: &[f64; N]) -> [f64; 3];
 
-    /// Linear velocity Jacobian J(q) [m/rad] in the base frame: ṗ = J q̇.
+    /// Linear velocity Jacobian J(q) \[m/rad\] in the base frame: ṗ = J q̇.
     fn jacobian(&self, q: &[f64; N]) -> [[f64; N]; 3];
 
-    /// The joint torque τ = Jᵀ(q) f [N·m] of a force `f` [N] in the base frame.
+    /// The joint torque τ = Jᵀ(q) f \[N·m\] of a force `f` \[N\] in the base frame.
     fn joint_torque(&self, q: &[f64; N], f: &[f64; 3]) -> [f64; N] {
         if f.iter().all(|&f| f == 0.0) {
             return [0.0; N];
@@ -27,12 +27,12 @@ pub trait ContactPoint<const N: usize> {
     }
 }
 
-/// Joint positions [rad] and velocities [rad/s] of the plant.
+/// Joint positions \[rad\] and velocities \[rad/s\] of the plant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct State<const N: usize> {
-    /// q [rad].
+    /// q \[rad\].
     pub q: [f64; N],
-    /// q̇ [rad/s].
+    /// q̇ \[rad/s\].
     pub qd: [f64; N],
 }
 
@@ -64,13 +64,13 @@ impl<P: DynamicsModel<N>, K: ContactPoint<N>, const N: usize> Plant<P, K, N> {
         &self.contact
     }
 
-    /// The external joint torque τ_ext = Jᵀ f_ext [N·m] at the current state and `t` [s].
+    /// The external joint torque τ_ext = Jᵀ f_ext \[N·m\] at the current state and `t` \[s\].
     pub fn external_torque(&self, forces: &ForceSchedule, t: f64, side: Side) -> [f64; N] {
         self.contact
             .joint_torque(&self.state.q, &forces.at(t, side))
     }
 
-    /// q̈ [rad/s²] = M⁻¹(τ_m + Jᵀ f − C q̇ − g) at `state` with the force `f` [N].
+    /// q̈ \[rad/s²\] = M⁻¹(τ_m + Jᵀ f − C q̇ − g) at `state` with the force `f` \[N\].
     fn acceleration(
         &self,
         state: &State<N>,

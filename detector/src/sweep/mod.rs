@@ -28,7 +28,7 @@ use rayon::prelude::*;
 /// The grid: every combination of these values is one run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Grid {
-    /// Thresholds ρ [W] of the energy residual.
+    /// Thresholds ρ \[W\] of the energy residual.
     pub thresholds: Vec<f64>,
     /// Velocity estimators.
     pub estimators: Vec<EstimatorKind>,
@@ -36,11 +36,11 @@ pub struct Grid {
     pub detectors: Vec<DetectorKind>,
     /// Plant mass scales (true masses ÷ nominal; 1.05 is the paper's +5 %).
     pub mass_scales: Vec<f64>,
-    /// Sample rates of the digital loop [Hz].
+    /// Sample rates of the digital loop \[Hz\].
     pub sample_rates_hz: Vec<f64>,
-    /// Encoder resolutions [counts per revolution], `None` for exact readings.
+    /// Encoder resolutions \[counts per revolution\], `None` for exact readings.
     pub encoder_counts: Vec<Option<i64>>,
-    /// Standard deviations of the noise on q [rad].
+    /// Standard deviations of the noise on q \[rad\].
     pub noise_std: Vec<f64>,
 }
 
@@ -51,11 +51,11 @@ pub struct Condition {
     pub estimator: EstimatorKind,
     /// Plant mass scale.
     pub mass_scale: f64,
-    /// Sample rate [Hz].
+    /// Sample rate \[Hz\].
     pub sample_rate_hz: f64,
-    /// Encoder resolution [counts per revolution], `None` for exact readings.
+    /// Encoder resolution \[counts per revolution\], `None` for exact readings.
     pub encoder_counts: Option<i64>,
-    /// Standard deviation of the noise on q [rad].
+    /// Standard deviation of the noise on q \[rad\].
     pub noise_std: f64,
 }
 
@@ -66,7 +66,7 @@ pub struct GridPoint {
     pub condition: Condition,
     /// Collision detector.
     pub detector: DetectorKind,
-    /// Threshold ρ [W] of the energy residual.
+    /// Threshold ρ \[W\] of the energy residual.
     pub threshold: f64,
 }
 
@@ -113,7 +113,7 @@ impl Grid {
 
 impl Condition {
     /// `base` with this condition's mass scale, sample rate and sensor, the `detector` and its
-    /// threshold ρ [W]: the scenario a single `detector run` of this grid point reads. Checked
+    /// threshold ρ \[W\]: the scenario a single `detector run` of this grid point reads. Checked
     /// like a file.
     pub fn scenario(
         &self,
@@ -146,13 +146,13 @@ pub struct Metrics {
     pub false_alarms: usize,
     /// Number of incorrect events that begin after the start-up ([`STARTUP_END`]).
     pub false_alarms_after_startup: usize,
-    /// Mean time from a detected push's start to its detection [s], `None` if none was.
+    /// Mean time from a detected push's start to its detection \[s\], `None` if none was.
     pub mean_delay: Option<f64>,
-    /// Longest such delay [s].
+    /// Longest such delay \[s\].
     pub max_delay: Option<f64>,
-    /// ‖q̇ − q̇̂‖ over the whole run [rad/s].
+    /// ‖q̇ − q̇̂‖ over the whole run \[rad/s\].
     pub velocity_error: ErrorStats,
-    /// ‖q̇ − q̇̂‖ after the start-up [rad/s].
+    /// ‖q̇ − q̇̂‖ after the start-up \[rad/s\].
     pub velocity_error_after_startup: ErrorStats,
     /// Mean over the pushes of ‖f̂ − f‖/‖f‖ over each one's second half, f̂ = (Jᵀ)⁺r without
     /// bias compensation (independent of the detector), `None` if no push has one.

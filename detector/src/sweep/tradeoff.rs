@@ -10,7 +10,7 @@ use serde::Serialize;
 /// One threshold of a curve: means over the runs of the other grid dimensions.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct TradeoffPoint {
-    /// Threshold ρ [W].
+    /// Threshold ρ \[W\].
     pub threshold: f64,
     /// Runs averaged (those that finished).
     pub runs: usize,
@@ -22,7 +22,7 @@ pub struct TradeoffPoint {
     pub false_alarms_after_startup: f64,
     /// Missed pushes per run.
     pub missed: f64,
-    /// Mean detection delay over every detected push of these runs [s], `None` if none was.
+    /// Mean detection delay over every detected push of these runs \[s\], `None` if none was.
     pub mean_delay: Option<f64>,
 }
 

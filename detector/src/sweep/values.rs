@@ -60,7 +60,7 @@ pub fn parse_reals(flag: &str, text: &str, bound: Bound) -> Result<Vec<f64>, Val
     Ok(values)
 }
 
-/// Reads `text` as a list of encoder resolutions [counts per revolution]: whole numbers ≥ 1,
+/// Reads `text` as a list of encoder resolutions \[counts per revolution\]: whole numbers ≥ 1,
 /// powers written `2^18`, or `exact` for readings without quantization (`None`).
 pub fn parse_counts(flag: &str, text: &str) -> Result<Vec<Option<i64>>, ValueError> {
     let error = |message: String| ValueError {

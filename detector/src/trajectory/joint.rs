@@ -8,7 +8,7 @@ use crate::kinematics::{Branch, ElbowArm, JointMotion, wrap_angle};
 /// the paper's path stays above 0.26 on its branch.
 pub const DEFAULT_MIN_INVERSE_CONDITION: f64 = 1e-2;
 
-/// Desired joint position q_d [rad], velocity q̇_d [rad/s] and acceleration q̈_d [rad/s²] at
+/// Desired joint position q_d \[rad\], velocity q̇_d \[rad/s\] and acceleration q̈_d \[rad/s²\] at
 /// one instant.
 pub type JointSample = JointMotion;
 
@@ -61,7 +61,7 @@ impl JointReference {
         self.branch
     }
 
-    /// q_d, q̇_d, q̈_d at time `t` [s]; an error naming the time, the position and the
+    /// q_d, q̇_d, q̈_d at time `t` \[s\]; an error naming the time, the position and the
     /// configuration when p_d is out of reach or too close to a singularity. Allocation-free.
     pub fn sample(&self, t: f64) -> Result<JointSample, TrajectoryError> {
         let cartesian = self.path.sample(t);
@@ -81,7 +81,7 @@ impl JointReference {
     }
 
     /// [`JointReference::sample`] with each q_d,i moved by a multiple of 2π to within π of
-    /// `near[i]` [rad]; with `near` the previous sample (closer than π to the next one), q_d is
+    /// `near[i]` \[rad\]; with `near` the previous sample (closer than π to the next one), q_d is
     /// continuous where a joint crosses ±π.
     pub fn sample_near(&self, t: f64, near: &[f64; 3]) -> Result<JointSample, TrajectoryError> {
         let mut sample = self.sample(t)?;
@@ -91,7 +91,7 @@ impl JointReference {
         Ok(sample)
     }
 
-    /// Samples the whole path every `step` [s] from 0 to its end (inclusive) and returns the
+    /// Samples the whole path every `step` \[s\] from 0 to its end (inclusive) and returns the
     /// first error (or a non-positive `step`): a check before a simulation starts. On success,
     /// the smallest inverse condition number met.
     pub fn validate(&self, step: f64) -> Result<f64, TrajectoryError> {

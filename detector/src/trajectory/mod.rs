@@ -1,5 +1,5 @@
 //! Desired end-effector motion: a Cartesian path of rest, line and arc segments with position
-//! [m], velocity [m/s] and acceleration [m/s²] in the base frame (paper §5.1, "Trajectory
+//! \[m\], velocity \[m/s\] and acceleration \[m/s²\] in the base frame (paper §5.1, "Trajectory
 //! generator"), and its mapping to the joint space on a fixed inverse-kinematics branch.
 
 mod joint;
@@ -38,15 +38,15 @@ pub enum TrajectoryError {
     /// A validation step that is not a positive number of seconds.
     #[error("trajectory validation step must be a positive number of seconds, got {step}")]
     SampleStep {
-        /// The step given [s].
+        /// The step given \[s\].
         step: f64,
     },
     /// The desired position at `time` cannot be mapped to the joint space.
     #[error("desired motion at t = {time} s, p_d = {p:?} m: {source}")]
     JointSpace {
-        /// Time [s].
+        /// Time \[s\].
         time: f64,
-        /// Desired end-effector position [m], base frame.
+        /// Desired end-effector position \[m\], base frame.
         p: [f64; 3],
         /// What went wrong: out of reach, or too close to a singularity.
         source: KinematicsError,
@@ -56,22 +56,22 @@ pub enum TrajectoryError {
 /// Desired end-effector position, velocity and acceleration at one instant, base frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CartesianSample {
-    /// Position p_d [m].
+    /// Position p_d \[m\].
     pub p: [f64; 3],
-    /// Velocity ṗ_d [m/s].
+    /// Velocity ṗ_d \[m/s\].
     pub v: [f64; 3],
-    /// Acceleration p̈_d [m/s²].
+    /// Acceleration p̈_d \[m/s²\].
     pub a: [f64; 3],
 }
 
 /// A segment ready to sample: its start time, start point and geometry.
 #[derive(Debug, Clone, PartialEq)]
 struct Piece {
-    /// Start time [s].
+    /// Start time \[s\].
     t0: f64,
-    /// Duration [s].
+    /// Duration \[s\].
     duration: f64,
-    /// Start point [m].
+    /// Start point \[m\].
     p0: [f64; 3],
     geometry: Geometry,
 }
@@ -80,15 +80,15 @@ struct Piece {
 enum Geometry {
     Rest,
     Line {
-        /// Constant velocity [m/s].
+        /// Constant velocity \[m/s\].
         velocity: [f64; 3],
     },
     Arc {
-        /// A point on the axis [m].
+        /// A point on the axis \[m\].
         center: [f64; 3],
         /// Unit axis.
         axis: [f64; 3],
-        /// Angular rate [rad/s], signed about `axis`.
+        /// Angular rate \[rad/s\], signed about `axis`.
         rate: f64,
     },
 }
@@ -142,7 +142,7 @@ fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
-/// `r` rotated by `angle` [rad] about the unit vector `axis` (Rodrigues' formula).
+/// `r` rotated by `angle` \[rad\] about the unit vector `axis` (Rodrigues' formula).
 fn rotate(r: &[f64; 3], axis: &[f64; 3], angle: f64) -> [f64; 3] {
     let (s, c) = angle.sin_cos();
     let k_cross_r = cross(axis, r);
@@ -155,7 +155,7 @@ fn finite(x: &[f64]) -> bool {
 }
 
 impl Path {
-    /// A path from `start` [m] through `segments`; an error names the first invalid key and
+    /// A path from `start` \[m\] through `segments`; an error names the first invalid key and
     /// its segment (numbered from 1): a non-positive or non-finite duration, a non-finite
     /// point or angle, a zero axis.
     pub fn new(start: [f64; 3], segments: Vec<Segment>) -> Result<Path, TrajectoryError> {
@@ -234,26 +234,26 @@ impl Path {
         })
     }
 
-    /// The start point [m].
+    /// The start point \[m\].
     pub fn start(&self) -> [f64; 3] {
         self.start
     }
 
-    /// The end point of the last segment [m].
+    /// The end point of the last segment \[m\].
     pub fn end(&self) -> [f64; 3] {
         self.pieces
             .last()
             .map_or(self.start, |piece| piece.sample_local(piece.duration).p)
     }
 
-    /// Total duration of the segments [s].
+    /// Total duration of the segments \[s\].
     pub fn duration(&self) -> f64 {
         self.pieces
             .last()
             .map_or(0.0, |piece| piece.t0 + piece.duration)
     }
 
-    /// The segments with their start and end times [s].
+    /// The segments with their start and end times \[s\].
     pub fn segments(&self) -> impl Iterator<Item = (f64, f64, &Segment)> {
         self.pieces
             .iter()
@@ -261,7 +261,7 @@ impl Path {
             .map(|(piece, segment)| (piece.t0, piece.t0 + piece.duration, segment))
     }
 
-    /// The phase label of the segment active at `t` [s] (segments are closed on the left;
+    /// The phase label of the segment active at `t` \[s\] (segments are closed on the left;
     /// the end time belongs to the last one); `None` outside [0, duration] or unlabelled.
     pub fn phase_at(&self, t: f64) -> Option<&str> {
         if !(0.0..=self.duration()).contains(&t) {
@@ -271,7 +271,7 @@ impl Path {
         self.segments[index.saturating_sub(1)].phase.as_deref()
     }
 
-    /// Desired position, velocity and acceleration at time `t` [s]. Allocation-free.
+    /// Desired position, velocity and acceleration at time `t` \[s\]. Allocation-free.
     pub fn sample(&self, t: f64) -> CartesianSample {
         let rest = |p| CartesianSample {
             p,
@@ -292,7 +292,7 @@ impl Path {
 }
 
 impl Piece {
-    /// The sample `local` [s] after the piece's start, 0 ≤ local ≤ duration.
+    /// The sample `local` \[s\] after the piece's start, 0 ≤ local ≤ duration.
     fn sample_local(&self, local: f64) -> CartesianSample {
         match self.geometry {
             Geometry::Rest => CartesianSample {

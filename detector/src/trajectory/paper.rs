@@ -4,14 +4,14 @@ use std::f64::consts::PI;
 
 use super::{Path, Segment};
 
-/// Start of the path p₀ [m], base frame.
+/// Start of the path p₀ \[m\], base frame.
 const START: [f64; 3] = [0.4, 0.5, 0.7];
-/// Centre of both circles [m], base frame (radius 0.3 m).
+/// Centre of both circles \[m\], base frame (radius 0.3 m).
 const CENTER: [f64; 3] = [0.4, 0.2, 0.7];
 
 /// The paper's path, 13 s (DESIGN §4):
 ///
-/// | phase | time [s] | motion |
+/// | phase | time \[s\] | motion |
 /// |---|---|---|
 /// | A | 0–2 | rest at p₀ = (0.4, 0.5, 0.7) |
 /// | B | 2–4 | full circle about +x through (0.4, 0.2, 0.7), z rises first |

@@ -7,34 +7,34 @@ use serde::Deserialize;
 /// previous one ended.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Motion {
-    /// Stand still for `duration` [s].
+    /// Stand still for `duration` \[s\].
     Rest {
-        /// Duration [s], positive.
+        /// Duration \[s\], positive.
         duration: f64,
     },
-    /// A straight line to `to` [m] at constant speed, in `duration` [s].
+    /// A straight line to `to` \[m\] at constant speed, in `duration` \[s\].
     Line {
-        /// End point [m], base frame.
+        /// End point \[m\], base frame.
         to: [f64; 3],
-        /// Duration [s], positive.
+        /// Duration \[s\], positive.
         duration: f64,
     },
-    /// A rotation of the end effector about the line through `center` [m] along `axis` by
-    /// `angle` [rad] (right-handed about `axis`), at constant angular rate, in `duration` [s].
+    /// A rotation of the end effector about the line through `center` \[m\] along `axis` by
+    /// `angle` \[rad\] (right-handed about `axis`), at constant angular rate, in `duration` \[s\].
     Arc {
-        /// A point on the rotation axis [m], base frame.
+        /// A point on the rotation axis \[m\], base frame.
         center: [f64; 3],
         /// Direction of the rotation axis (any non-zero length), base frame.
         axis: [f64; 3],
-        /// Rotation angle [rad], right-handed about `axis`; 2π is a full circle.
+        /// Rotation angle \[rad\], right-handed about `axis`; 2π is a full circle.
         angle: f64,
-        /// Duration [s], positive.
+        /// Duration \[s\], positive.
         duration: f64,
     },
 }
 
 impl Motion {
-    /// Duration [s].
+    /// Duration \[s\].
     pub fn duration(&self) -> f64 {
         match *self {
             Motion::Rest { duration }
@@ -77,18 +77,18 @@ pub struct Segment {
 }
 
 impl Segment {
-    /// Rest for `duration` [s].
+    /// Rest for `duration` \[s\].
     pub fn rest(duration: f64) -> Segment {
         Motion::Rest { duration }.into()
     }
 
-    /// A straight line to `to` [m] in `duration` [s].
+    /// A straight line to `to` \[m\] in `duration` \[s\].
     pub fn line(to: [f64; 3], duration: f64) -> Segment {
         Motion::Line { to, duration }.into()
     }
 
-    /// A rotation about the axis through `center` [m] along `axis` by `angle` [rad] in
-    /// `duration` [s].
+    /// A rotation about the axis through `center` \[m\] along `axis` by `angle` \[rad\] in
+    /// `duration` \[s\].
     pub fn arc(center: [f64; 3], axis: [f64; 3], angle: f64, duration: f64) -> Segment {
         Motion::Arc {
             center,

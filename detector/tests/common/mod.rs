@@ -25,7 +25,7 @@ pub fn run(name: &str, estimator: EstimatorKind) -> RunOutcome<3> {
         .expect("built-in scenarios run")
 }
 
-/// ‖q̇ − q̇̂‖ [rad/s] of one row.
+/// ‖q̇ − q̇̂‖ \[rad/s\] of one row.
 pub fn velocity_error(row: &detector::simulation::Row<3>) -> f64 {
     (0..3)
         .map(|i| (row.qd[i] - row.qd_hat[i]).powi(2))

@@ -75,7 +75,7 @@ pub enum VarKind {
     Cos(AngleId),
     /// Position qᵢ of prismatic joint `i` (0-based) \[m\].
     Position(usize),
-    /// Velocity q̇ᵢ of joint `i` (0-based) [rad/s] or [m/s].
+    /// Velocity q̇ᵢ of joint `i` (0-based) \[rad/s\] or \[m/s\].
     Velocity(usize),
 }
 

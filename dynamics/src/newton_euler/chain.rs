@@ -11,7 +11,7 @@ use super::spatial::Vec3;
 pub(crate) struct JointConstants {
     /// Revolute (θ_i = q_i + `theta`) or prismatic (d_i = q_i + `d`).
     pub kind: JointKind,
-    /// Link length a_i [m].
+    /// Link length a_i \[m\].
     pub a: f64,
     /// sin α_i and cos α_i of the link twist.
     pub sin_alpha: f64,
@@ -26,11 +26,11 @@ pub(crate) struct JointConstants {
     pub sin_theta: f64,
     /// See `sin_theta`.
     pub cos_theta: f64,
-    /// Link mass m_i [kg].
+    /// Link mass m_i \[kg\].
     pub mass: f64,
-    /// Link centre of mass in DH frame i [m].
+    /// Link centre of mass in DH frame i \[m\].
     pub com: Vec3,
-    /// Link inertia about its centre of mass, axes of DH frame i [kg·m²].
+    /// Link inertia about its centre of mass, axes of DH frame i \[kg·m²\].
     pub inertia: [[f64; 3]; 3],
 }
 

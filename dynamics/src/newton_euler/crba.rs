@@ -4,7 +4,7 @@
 use super::kinematics::LinkPose;
 use super::spatial::SpatialInertia;
 
-/// M(q) [kg·m², kg·m or kg] into `m`, stored by rows (`m[i * n + j]` = M_ij).
+/// M(q) \[kg·m², kg·m or kg\] into `m`, stored by rows (`m[i * n + j]` = M_ij).
 ///
 /// Joint i moving alone with unit speed carries the composite body of links i..n, whose
 /// spatial inertia is Ī_i = Σ_{k≥i} I_k; its momentum Ī_i s_i, projected on a joint j ≤ i that

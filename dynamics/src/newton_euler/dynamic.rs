@@ -16,7 +16,7 @@ use super::{NewtonEulerError, crba, energy, modified, momentum, rnea};
 pub struct DynamicNewtonEuler {
     robot: String,
     chain: Vec<JointConstants>,
-    /// Gravitational acceleration g₀ in the base frame [m/s²].
+    /// Gravitational acceleration g₀ in the base frame \[m/s²\].
     gravity: Vec3,
 }
 
@@ -29,9 +29,9 @@ pub struct Evaluation {
     pub c: Mat<f64>,
     /// Gravity torque g(q).
     pub g: Col<f64>,
-    /// Kinetic energy T [J].
+    /// Kinetic energy T \[J\].
     pub t: f64,
-    /// Potential energy U [J] (zero with every centre of mass at the base origin's height).
+    /// Potential energy U \[J\] (zero with every centre of mass at the base origin's height).
     pub u: f64,
     /// Generalized momentum p = M q̇.
     pub p: Col<f64>,
@@ -60,7 +60,7 @@ impl DynamicNewtonEuler {
         self.chain.len()
     }
 
-    /// Inertia matrix M(q), n × n, for joint positions `q` ([rad] or [m]).
+    /// Inertia matrix M(q), n × n, for joint positions `q` (\[rad\] or \[m\]).
     pub fn mass_matrix(&self, q: &[f64]) -> Result<Mat<f64>, NewtonEulerError> {
         let poses = self.poses(q)?;
         Ok(self.square(|m| crba::mass_matrix(&poses, m)))
@@ -78,13 +78,13 @@ impl DynamicNewtonEuler {
         Ok(self.column(|g| rnea::gravity(&poses, self.gravity, g)))
     }
 
-    /// Kinetic energy T = ½ q̇ᵀ M q̇ [J].
+    /// Kinetic energy T = ½ q̇ᵀ M q̇ \[J\].
     pub fn kinetic_energy(&self, q: &[f64], qd: &[f64]) -> Result<f64, NewtonEulerError> {
         let state = self.state(q, qd)?;
         Ok(energy::kinetic_energy(&state.poses, &state.velocities))
     }
 
-    /// Potential energy U(q) [J], zero with every centre of mass at the base origin's height.
+    /// Potential energy U(q) \[J\], zero with every centre of mass at the base origin's height.
     pub fn potential_energy(&self, q: &[f64]) -> Result<f64, NewtonEulerError> {
         Ok(energy::potential_energy(&self.poses(q)?, self.gravity))
     }

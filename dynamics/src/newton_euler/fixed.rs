@@ -23,7 +23,7 @@ use crate::model::{DynamicsModel, Mcgt};
 #[derive(Debug, Clone, PartialEq)]
 pub struct NewtonEuler<const N: usize> {
     chain: [JointConstants; N],
-    /// Gravitational acceleration g₀ in the base frame [m/s²].
+    /// Gravitational acceleration g₀ in the base frame \[m/s²\].
     gravity: Vec3,
 }
 
@@ -43,7 +43,7 @@ impl<const N: usize> NewtonEuler<N> {
         })
     }
 
-    /// Joint forces τ = M(q) q̈ + C(q, q̇) q̇ + g(q) [N·m or N] by the recursive Newton–Euler
+    /// Joint forces τ = M(q) q̈ + C(q, q̇) q̇ + g(q) \[N·m or N\] by the recursive Newton–Euler
     /// algorithm, for positions `q`, velocities `qd` and accelerations `qdd` (paper eq. 1).
     pub fn inverse_dynamics(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
         let poses = self.poses(q);
@@ -53,8 +53,8 @@ impl<const N: usize> NewtonEuler<N> {
         tau
     }
 
-    /// M(q) q̈ + C(q, q̇) v + g(q) [N·m or N] by the modified Newton–Euler algorithm, for an
-    /// auxiliary velocity `v` ([rad/s] or [m/s]); C is the factorization of
+    /// M(q) q̈ + C(q, q̇) v + g(q) \[N·m or N\] by the modified Newton–Euler algorithm, for an
+    /// auxiliary velocity `v` (\[rad/s\] or \[m/s\]); C is the factorization of
     /// [`DynamicsModel::coriolis_matrix`].
     pub fn modified_newton_euler(
         &self,

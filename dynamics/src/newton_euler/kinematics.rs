@@ -18,7 +18,7 @@ pub(crate) struct LinkPose {
     pub inertia: SpatialInertia,
 }
 
-/// Fills `poses[i]` for every joint of `chain` at the joint positions `q` ([rad] or [m]).
+/// Fills `poses[i]` for every joint of `chain` at the joint positions `q` (\[rad\] or \[m\]).
 /// The three slices have the chain's length.
 pub(crate) fn link_poses(chain: &[JointConstants], q: &[f64], poses: &mut [LinkPose]) {
     // DH frame i−1: its axes as columns (x, y, z) and its origin, in the base frame.
@@ -82,7 +82,7 @@ fn link_inertia(joint: &JointConstants, axes: [Vec3; 3], origin: Vec3) -> Spatia
 }
 
 /// Fills `velocities[i]` with link i's spatial velocity V_i = Σ_{j≤i} s_j q̇_j for the joint
-/// velocities `qd` ([rad/s] or [m/s]).
+/// velocities `qd` (\[rad/s\] or \[m/s\]).
 pub(crate) fn link_velocities(poses: &[LinkPose], qd: &[f64], velocities: &mut [Motion]) {
     let mut v = Motion::ZERO;
     for ((pose, &qd), out) in poses.iter().zip(qd).zip(velocities.iter_mut()) {

@@ -16,8 +16,8 @@ use super::kinematics::LinkPose;
 use super::rnea::{backward, gravity_as_base_acceleration};
 use super::spatial::{Force, Motion, Vec3};
 
-/// M(q) q̈ + C(q, q̇) v + g(q) [N·m or N] for joint velocities `qd`, auxiliary velocities `v`,
-/// accelerations `qdd` and gravity `gravity` [m/s²] in the base frame. `forces` is workspace;
+/// M(q) q̈ + C(q, q̇) v + g(q) \[N·m or N\] for joint velocities `qd`, auxiliary velocities `v`,
+/// accelerations `qdd` and gravity `gravity` \[m/s²\] in the base frame. `forces` is workspace;
 /// every slice has the chain's length.
 ///
 /// Forward, for each link i: V_i = V_{i−1} + s_i q̇_i, W_i = W_{i−1} + s_i v_i (= J_i v),
@@ -52,7 +52,7 @@ pub(crate) fn modified_newton_euler(
     backward(poses, forces, tau);
 }
 
-/// C(q, q̇) [N·m·s or N·s] into `c`, stored by rows (`c[k * n + j]` = C_kj), from the link
+/// C(q, q̇) \[N·m·s or N·s\] into `c`, stored by rows (`c[k * n + j]` = C_kj), from the link
 /// velocities V_i of [`link_velocities`](super::kinematics::link_velocities).
 ///
 /// Column j is the modified Newton–Euler with v = e_j, q̈ = 0 and no gravity. Its forward pass

@@ -9,7 +9,7 @@
 use super::kinematics::LinkPose;
 use super::spatial::{Force, Motion};
 
-/// p = M(q) q̇ into `p` [kg·m²/s or kg·m/s] and Cᵀ(q, q̇) q̇ into `ct_qd` [N·m or N], from the
+/// p = M(q) q̇ into `p` \[kg·m²/s or kg·m/s\] and Cᵀ(q, q̇) q̇ into `ct_qd` \[N·m or N\], from the
 /// joint velocities' link velocities V_i of
 /// [`link_velocities`](super::kinematics::link_velocities).
 pub(crate) fn momentum_and_coriolis_transpose(

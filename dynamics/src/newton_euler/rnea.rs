@@ -5,7 +5,7 @@
 use super::kinematics::LinkPose;
 use super::spatial::{Force, Motion, Vec3, scale};
 
-/// The base's spatial acceleration that stands for gravity g₀ [m/s²]: `(0, −g₀)`. Accelerating
+/// The base's spatial acceleration that stands for gravity g₀ \[m/s²\]: `(0, −g₀)`. Accelerating
 /// the base upwards by −g₀ loads every link exactly as gravity does.
 pub(crate) fn gravity_as_base_acceleration(gravity: Vec3) -> Motion {
     Motion {
@@ -14,8 +14,8 @@ pub(crate) fn gravity_as_base_acceleration(gravity: Vec3) -> Motion {
     }
 }
 
-/// τ = M(q) q̈ + C(q, q̇) q̇ + g(q) [N·m or N] for the joint velocities `qd` and accelerations
-/// `qdd`, with gravity `gravity` [m/s²] in the base frame. `forces` is workspace; every slice
+/// τ = M(q) q̈ + C(q, q̇) q̇ + g(q) \[N·m or N\] for the joint velocities `qd` and accelerations
+/// `qdd`, with gravity `gravity` \[m/s²\] in the base frame. `forces` is workspace; every slice
 /// has the chain's length.
 ///
 /// Forward, for each link i: V_i = V_{i−1} + s_i q̇_i, A_i = A_{i−1} + s_i q̈_i + (V_i × s_i) q̇_i
@@ -44,7 +44,7 @@ pub(crate) fn inverse_dynamics(
     backward(poses, forces, tau);
 }
 
-/// Gravity torque g(q) [N·m or N]: the Newton–Euler recursion with q̇ = q̈ = 0, where every
+/// Gravity torque g(q) \[N·m or N\]: the Newton–Euler recursion with q̇ = q̈ = 0, where every
 /// link's acceleration is the base's (0, −g₀), so g_i = s_iᵀ Σ_{k≥i} I_k (0, −g₀).
 pub(crate) fn gravity(poses: &[LinkPose], gravity: Vec3, g: &mut [f64]) {
     let base = gravity_as_base_acceleration(gravity).lin;

@@ -30,7 +30,7 @@ pub(crate) fn cross(a: Vec3, b: Vec3) -> Vec3 {
     ]
 }
 
-/// A spatial motion vector `(ω, v_O)` [rad/s, m/s] (or its time derivative).
+/// A spatial motion vector `(ω, v_O)` \[rad/s, m/s\] (or its time derivative).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub(crate) struct Motion {
     /// Angular part ω.
@@ -39,7 +39,7 @@ pub(crate) struct Motion {
     pub lin: Vec3,
 }
 
-/// A spatial force vector `(n_O, f)` [N·m, N] (or a spatial momentum [N·m·s, N·s]).
+/// A spatial force vector `(n_O, f)` \[N·m, N\] (or a spatial momentum \[N·m·s, N·s\]).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub(crate) struct Force {
     /// Moment about the base origin.
@@ -105,16 +105,16 @@ impl Force {
     }
 }
 
-/// The spatial inertia of a rigid body about the base origin: mass m [kg], first moment
-/// h = m c [kg·m] (c the centre of mass) and rotational inertia about O,
-/// J = I_c + m(|c|² 1 − c cᵀ) [kg·m²].
+/// The spatial inertia of a rigid body about the base origin: mass m \[kg\], first moment
+/// h = m c \[kg·m\] (c the centre of mass) and rotational inertia about O,
+/// J = I_c + m(|c|² 1 − c cᵀ) \[kg·m²\].
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub(crate) struct SpatialInertia {
-    /// Mass m [kg].
+    /// Mass m \[kg\].
     pub mass: f64,
-    /// First moment of mass h = m c about the base origin [kg·m].
+    /// First moment of mass h = m c about the base origin \[kg·m\].
     pub first_moment: Vec3,
-    /// Rotational inertia about the base origin, base axes [kg·m²] (symmetric).
+    /// Rotational inertia about the base origin, base axes \[kg·m²\] (symmetric).
     pub rotational: [[f64; 3]; 3],
 }
 
