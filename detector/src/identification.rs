@@ -219,8 +219,6 @@ pub fn identify(
         _ => 1.0,
     };
     let baseline = baselines(rows, detections, (lookback / dt).round() as usize);
-    let estimate =
-        |k: usize, r0: &[f64; 3]| force_estimate(arm, &rows[k].q, &minus(&rows[k].r, r0));
     let events = detections
         .events
         .iter()
@@ -247,7 +245,7 @@ pub fn identify(
             }
             EventIdentification {
                 joints: thresholds.map(|_| (1..=3).filter(|&i| carrying[i - 1]).collect()),
-                force: estimate(peak.0, &r0),
+                force: force_at(arm, &rows[peak.0], &r0, bias_compensation),
                 baseline: r0,
             }
         })

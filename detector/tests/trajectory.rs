@@ -8,7 +8,7 @@
 use std::f64::consts::PI;
 
 use approx::assert_relative_eq;
-use detector::kinematics::{Branch, Elbow, ElbowArm, KinematicsError, Shoulder};
+use detector::kinematics::{Branch, Elbow, ElbowArm, KinematicsError, Shoulder, wrap_angle};
 use detector::trajectory::{JointReference, Path, Segment, TrajectoryError, paper_path};
 use dynamics::description::RobotDescription;
 
@@ -399,7 +399,7 @@ fn sample_near_keeps_the_desired_angles_continuous_across_pi() {
                 "q{} jumps at t = {t}",
                 i + 1
             );
-            assert_relative_eq!(angle_difference(near[i], wrapped[i]), 0.0, epsilon = 1e-12);
+            assert_relative_eq!(wrap_angle(near[i] - wrapped[i]), 0.0, epsilon = 1e-12);
         }
         previous = near;
     }
@@ -407,10 +407,6 @@ fn sample_near_keeps_the_desired_angles_continuous_across_pi() {
     assert!(wrapped_jump > 6.0, "largest wrapped step {wrapped_jump}");
     assert!(previous[0] > PI);
     assert_relative_eq!(previous[0] - first[0], 0.6, epsilon = 1e-9);
-}
-
-fn angle_difference(a: f64, b: f64) -> f64 {
-    detector::kinematics::wrap_angle(a - b)
 }
 
 #[test]
