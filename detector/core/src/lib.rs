@@ -7,7 +7,8 @@
 //! - [`control`]: the controller of eq. 24;
 //! - [`collision`]: threshold detection (eq. 25), on r and combined, with arming, and the
 //!   isolation of the joints that carry a contact;
-//! - [`force_estimate`]: the end-effector force that explains r;
+//! - [`force_estimate`]: the force at a contact point that explains r, for any arm (its 3×N
+//!   Jacobian), with the elbow arm's closed-form fast path;
 //! - [`cycle`]: one digital cycle of all of them at one sample;
 //! - [`kinematics`] and [`linalg`]: the elbow arm's closed-form kinematics and the fixed-size
 //!   linear algebra they share.

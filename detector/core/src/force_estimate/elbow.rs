@@ -1,23 +1,12 @@
-//! The per-sample force estimate, the step after isolation in the pipeline of Haddadin et al.
-//! (2017, §IV): which end-effector force explains the external joint torque.
-//!
-//! The momentum residual is a first-order filtered image of the external joint torque
-//! (eq. 16, ṙ = K_r(τ_ext − r)), and a force f \[N\] at the end effector gives τ_ext = Jᵀ(q) f,
-//! so f̂ = (Jᵀ)⁺ r, by damped least squares: f̂ = (J Jᵀ + λ² I)⁻¹ J r, with λ = 0 while the
-//! smallest singular value s_min of J is at least [`DAMPING_REGION`] ε and
-//! λ² = (1 − (s_min/ε)²) λ_max² inside it (Nakamura–Hanafusa, Chiaverini),
-//! λ_max = [`MAX_DAMPING`]: exact away from singularities, bounded near them.
+//! The elbow arm's end-effector force estimate: f̂ = (Jᵀ)⁺ r (see the [module docs](super)),
+//! solved by the block structure of the elbow's Jacobian outside the damping region.
 
+use super::{DAMPING_REGION, damping_squared};
 use crate::kinematics::{Configuration, ElbowArm};
 use crate::linalg::{cholesky_solve, mat_vec};
 
-/// Smallest singular value of J \[m/rad\] below which the pseudo-inverse is damped (a tenth of
-/// the forearm's 0.4 m).
-pub const DAMPING_REGION: f64 = 0.04;
-/// Damping λ at a singularity \[m/rad\].
-pub const MAX_DAMPING: f64 = 0.04;
-
-/// The least-squares map τ ↦ f̂ = (J Jᵀ + λ² I)⁻¹ J τ of one configuration (module docs):
+/// The least-squares map τ ↦ f̂ = (J Jᵀ + λ² I)⁻¹ J τ of one configuration of the elbow arm
+/// ([module docs](super)):
 /// built once, it turns any number of joint torques \[N·m\] into end-effector forces \[N\].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum ForceMap {
@@ -40,8 +29,7 @@ impl ForceMap {
         if smallest >= DAMPING_REGION {
             return ForceMap::Exact(configuration);
         }
-        let ratio = smallest / DAMPING_REGION;
-        let damping2 = (1.0 - ratio * ratio) * MAX_DAMPING * MAX_DAMPING;
+        let damping2 = damping_squared(smallest);
         let j = configuration.jacobian();
         let mut damped_gram: [[f64; 3]; 3] = core::array::from_fn(|a| {
             core::array::from_fn(|b| (0..3).map(|k| j[a][k] * j[b][k]).sum())
