@@ -4,7 +4,12 @@
 //!
 //! - *isolation*: joint i carries the contact when |rᵢ| ≥ ρᵢ, its momentum threshold
 //!   ([`MomentumThresholds::joints_over`]);
-//! - *identification*: f̂ = (Jᵀ)⁺ r, by damped least squares ([`force_estimate`]).
+//! - *identification*: f̂ = (Jᵀ)⁺ r, by damped least squares
+//!   ([`detector_core::force_estimate`]), J the linear Jacobian of the contact point: each
+//!   push's own point for its force error; for an event, the point of the force acting at its
+//!   sample of largest ‖r‖ (the end effector where none acts, a false alarm). The lab knows
+//!   where each force acts; an online identification needs the contact point from elsewhere
+//!   (the link from isolation, the point from a skin or a model of the surface).
 //!
 //! With a model error r also carries a bias (the +5 % masses leave −0.05 ĝ(q) on r at rest,
 //! ≈ 2 N·m on joint 2 here). *Bias compensation* takes the residual's value just before an
@@ -15,10 +20,8 @@
 //! of the push, where r has settled (1/K_r = 20 ms here), with and without compensation.
 
 use crate::detection::Detections;
-use crate::simulation::{AppliedForce, Row};
+use crate::simulation::{AppliedForce, ArmPoint, ContactPoint, Contacts, ForceSchedule, Row, Side};
 use detector_core::collision::MomentumThresholds;
-use detector_core::force_estimate::force_estimate;
-use detector_core::kinematics::ElbowArm;
 use detector_core::linalg::norm;
 use serde::Serialize;
 
@@ -30,8 +33,8 @@ pub struct EventIdentification {
     pub joints: Option<Vec<usize>>,
     /// f̂ \[N\], base frame, at the event's sample of largest ‖r − r₀‖.
     pub force: [f64; 3],
-    /// The baseline r₀ \[N·m\] subtracted (zero without bias compensation).
-    pub baseline: [f64; 3],
+    /// The baseline r₀ \[N·m\] subtracted (zero without bias compensation), one per joint.
+    pub baseline: Vec<f64>,
 }
 
 /// How well the force of one push was identified.
@@ -46,7 +49,7 @@ pub struct PushIdentification {
 
 /// Isolation and identification of a whole run.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Identification {
+pub struct Identification<const N: usize> {
     /// Whether the events' joints and forces are bias-compensated.
     pub bias_compensation: bool,
     /// One per event of the run, in the same order.
@@ -54,39 +57,54 @@ pub struct Identification {
     /// One per push of the run, in the same order.
     pub pushes: Vec<PushIdentification>,
     /// The latched baseline r₀ \[N·m\] at every sample, whether or not the events use it.
-    pub baseline: Vec<[f64; 3]>,
-    /// The kinematics f̂ is computed with.
-    arm: ElbowArm,
+    pub baseline: Vec<[f64; N]>,
+    /// Where the forces act, for f̂ at each sample.
+    contacts: Contacts<N>,
+    /// The forces, for the point acting at each sample.
+    forces: ForceSchedule,
 }
 
-impl Identification {
+impl<const N: usize> Identification<N> {
     /// f̂ \[N\] at every sample of `rows` (the rows identified), from r as it is or, with
-    /// `compensated`, from r − r₀: what the force figure plots. Computed on demand, since a
-    /// run scores its pushes on their own samples only.
-    pub fn force_series(&self, rows: &[Row<3>], compensated: bool) -> Vec<[f64; 3]> {
+    /// `compensated`, from r − r₀, at the point of the force acting there (the end effector
+    /// where none does): what the force figure plots. Computed on demand, since a run scores
+    /// its pushes on their own samples only.
+    pub fn force_series(&self, rows: &[Row<N>], compensated: bool) -> Vec<[f64; 3]> {
         rows.iter()
             .zip(&self.baseline)
-            .map(|(row, r0)| force_at(&self.arm, row, r0, compensated))
+            .map(|(row, r0)| {
+                let point = self.contacts.acting_at(&self.forces, row.t, Side::After);
+                force_at(point, row, r0, compensated)
+            })
             .collect()
     }
 }
 
-/// f̂ at `row` from r, or from r − `r0` when `compensated`.
-fn force_at(arm: &ElbowArm, row: &Row<3>, r0: &[f64; 3], compensated: bool) -> [f64; 3] {
+/// f̂ at `point` and `row` from r, or from r − `r0` when `compensated`.
+fn force_at<const N: usize>(
+    point: &ArmPoint<N>,
+    row: &Row<N>,
+    r0: &[f64; N],
+    compensated: bool,
+) -> [f64; 3] {
     let r = if compensated {
         minus(&row.r, r0)
     } else {
         row.r
     };
-    force_estimate(arm, &row.q, &r)
+    point.force_estimate(&row.q, &r)
 }
 
 /// The latched baseline r₀ at every sample: zero before the first event; at the start of an
 /// event that begins more than `lookback` samples after the previous one ended (a new contact
 /// episode), r that many samples before the start (the first sample's r, zero, if there is
 /// none); kept through the episode's later events.
-fn baselines(rows: &[Row<3>], detections: &Detections, lookback: usize) -> Vec<[f64; 3]> {
-    let mut baseline = vec![[0.0; 3]; rows.len()];
+fn baselines<const N: usize>(
+    rows: &[Row<N>],
+    detections: &Detections,
+    lookback: usize,
+) -> Vec<[f64; N]> {
+    let mut baseline = vec![[0.0; N]; rows.len()];
     let mut previous_end: Option<usize> = None;
     for event in &detections.events {
         let start = sample_at(rows, event.start);
@@ -105,17 +123,17 @@ fn sample_at<const N: usize>(rows: &[Row<N>], t: f64) -> usize {
     rows.partition_point(|row| row.t < t)
 }
 
-fn minus(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+fn minus<const N: usize>(a: &[f64; N], b: &[f64; N]) -> [f64; N] {
     std::array::from_fn(|i| a[i] - b[i])
 }
 
 /// Mean of ‖f̂ − f‖/‖f‖ over the samples of the second half of `force`'s interval where it is
-/// not zero, f̂ from r or (`compensated`) from r − `baseline`; `None` when there are none (or
-/// the mean is not finite).
-fn force_error(
-    rows: &[Row<3>],
-    baseline: &[[f64; 3]],
-    arm: &ElbowArm,
+/// not zero, f̂ at its point `point` from r or (`compensated`) from r − `baseline`; `None` when
+/// there are none (or the mean is not finite).
+fn force_error<const N: usize>(
+    rows: &[Row<N>],
+    baseline: &[[f64; N]],
+    point: &ArmPoint<N>,
     compensated: bool,
     force: &AppliedForce,
 ) -> Option<f64> {
@@ -124,10 +142,11 @@ fn force_error(
     let (sum, count) = rows[window.clone()]
         .iter()
         .zip(&baseline[window])
-        .filter(|(row, _)| norm(&row.f_ext) > 0.0)
-        .fold((0.0, 0usize), |(sum, count), (row, r0)| {
-            let estimate = force_at(arm, row, r0, compensated);
-            let error = norm(&minus(&estimate, &row.f_ext)) / norm(&row.f_ext);
+        .map(|(row, r0)| (row, r0, force.at(row.t, Side::After)))
+        .filter(|(_, _, f)| norm(f) > 0.0)
+        .fold((0.0, 0usize), |(sum, count), (row, r0, f)| {
+            let estimate = force_at(point, row, r0, compensated);
+            let error = norm(&minus(&estimate, &f)) / norm(&f);
             (sum + error, count + 1)
         });
     // Forces and residuals near the limits of f64 leave the error undefined, not NaN.
@@ -137,18 +156,19 @@ fn force_error(
 }
 
 /// Isolates and identifies every event of a run and scores the identification of every push:
-/// `rows` of the run, its `detections` against the applied `forces`, the arm's kinematics,
-/// the momentum `thresholds` that decide isolation (none: no isolation), whether events are bias-compensated, and
-/// the `lookback` \[s\] of the baseline before an event's first sample.
-pub fn identify(
-    rows: &[Row<3>],
+/// `rows` of the run, its `detections` against the applied `forces`, where they act
+/// (`contacts`), the momentum `thresholds` that decide isolation (none: no isolation), whether
+/// events are bias-compensated, and the `lookback` \[s\] of the baseline before an event's
+/// first sample.
+pub fn identify<const N: usize>(
+    rows: &[Row<N>],
     detections: &Detections,
-    forces: &[AppliedForce],
-    arm: &ElbowArm,
-    thresholds: Option<&MomentumThresholds<3>>,
+    forces: &ForceSchedule,
+    contacts: &Contacts<N>,
+    thresholds: Option<&MomentumThresholds<N>>,
     bias_compensation: bool,
     lookback: f64,
-) -> Identification {
+) -> Identification<N> {
     let dt = match rows {
         [first, second, ..] => second.t - first.t,
         _ => 1.0,
@@ -163,9 +183,9 @@ pub fn identify(
             let r0 = if bias_compensation {
                 baseline[first]
             } else {
-                [0.0; 3]
+                [0.0; N]
             };
-            let mut carrying = [false; 3];
+            let mut carrying = [false; N];
             let mut peak = (first, f64::NEG_INFINITY);
             for (k, row) in rows.iter().enumerate().take(last + 1).skip(first) {
                 let r = minus(&row.r, &r0);
@@ -178,22 +198,28 @@ pub fn identify(
                     peak = (k, norm(&r));
                 }
             }
+            let point = contacts.acting_at(forces, rows[peak.0].t, Side::After);
             EventIdentification {
-                joints: thresholds.map(|_| (1..=3).filter(|&i| carrying[i - 1]).collect()),
-                force: force_at(arm, &rows[peak.0], &r0, bias_compensation),
-                baseline: r0,
+                joints: thresholds.map(|_| (1..=N).filter(|&i| carrying[i - 1]).collect()),
+                force: force_at(point, &rows[peak.0], &r0, bias_compensation),
+                baseline: r0.to_vec(),
             }
         })
         .collect();
     let pushes = forces
+        .forces()
         .iter()
         .zip(&detections.pushes)
-        .map(|(applied, push)| PushIdentification {
-            force_error: force_error(rows, &baseline, arm, false, applied),
-            force_error_compensated: push
-                .detected
-                .then(|| force_error(rows, &baseline, arm, true, applied))
-                .flatten(),
+        .enumerate()
+        .map(|(k, (applied, push))| {
+            let point = contacts.of_force(k);
+            PushIdentification {
+                force_error: force_error(rows, &baseline, point, false, applied),
+                force_error_compensated: push
+                    .detected
+                    .then(|| force_error(rows, &baseline, point, true, applied))
+                    .flatten(),
+            }
         })
         .collect();
     Identification {
@@ -201,6 +227,7 @@ pub fn identify(
         events,
         pushes,
         baseline,
-        arm: *arm,
+        contacts: contacts.clone(),
+        forces: forces.clone(),
     }
 }

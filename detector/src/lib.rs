@@ -17,6 +17,7 @@ pub mod experiment;
 pub mod identification;
 pub mod kinematics;
 pub mod report;
+pub mod robot;
 pub mod scenario;
 pub mod sensor;
 pub mod simulation;

@@ -2,7 +2,9 @@
 //! the combined-detection tables of the README's "Beyond the paper".
 
 use detector::choice::ModelChoice;
-use detector::experiment::{RunOutcome, Setup};
+use detector::experiment::{
+    ArmRequest, ArmTask, DEFAULT_MAX_SAMPLES, NominalModel, RunOutcome, Setup, dispatch,
+};
 use detector::report::compare::{Case, CaseResult, cases, detection_table, identification_table};
 use detector::report::{OutputDir, Summary, write_detection_figures};
 use detector::scenario::{STARTUP_END, Scenario};
@@ -33,7 +35,11 @@ pub struct CompareArgs {
 }
 
 /// Runs one case with the arming delay `arming` \[s\] and bias compensation on.
-fn run_case(setup: &Setup, case: &Case, arming: f64) -> anyhow::Result<RunOutcome<3>> {
+fn run_case<M: NominalModel<N>, const N: usize>(
+    setup: &Setup<M, N>,
+    case: &Case,
+    arming: f64,
+) -> anyhow::Result<RunOutcome<N>> {
     let mut scenario = Scenario::load(case.scenario)?;
     scenario.detection.detector = case.detector;
     scenario.detection.arming_delay = arming;
@@ -42,7 +48,11 @@ fn run_case(setup: &Setup, case: &Case, arming: f64) -> anyhow::Result<RunOutcom
 }
 
 /// Writes a run's summary and figures into `dir` of `files`.
-fn write_case(files: &mut OutputDir, dir: &Path, outcome: &RunOutcome<3>) -> anyhow::Result<()> {
+fn write_case<const N: usize>(
+    files: &mut OutputDir,
+    dir: &Path,
+    outcome: &RunOutcome<N>,
+) -> anyhow::Result<()> {
     let summary = Summary::of(outcome, STARTUP_END);
     files.write(
         &dir.join("summary.json"),
@@ -56,6 +66,40 @@ fn write_case(files: &mut OutputDir, dir: &Path, outcome: &RunOutcome<3>) -> any
     Ok(())
 }
 
+/// Every case on the Table 1 arm, its figures written into `files`; the results and the
+/// model's name.
+struct CompareTask<'a> {
+    cases: &'a [Case],
+    arming: f64,
+    files: &'a mut OutputDir,
+}
+
+impl ArmTask for CompareTask<'_> {
+    type Output = anyhow::Result<(Vec<CaseResult>, String)>;
+
+    fn run<M: NominalModel<N> + 'static, const N: usize>(
+        self,
+        setup: Setup<M, N>,
+    ) -> Self::Output {
+        let mut results = Vec::with_capacity(self.cases.len());
+        // One case at a time in memory (its rows are large), its two runs in parallel.
+        for case in self.cases {
+            let (plain, armed) = rayon::join(
+                || run_case(&setup, case, 0.0),
+                || run_case(&setup, case, self.arming),
+            );
+            let (plain, armed) = (plain?, armed?);
+            write_case(self.files, Path::new(&case.folder()), &plain)?;
+            results.push(CaseResult {
+                case: *case,
+                plain: Summary::of(&plain, STARTUP_END),
+                armed: Summary::of(&armed, STARTUP_END),
+            });
+        }
+        Ok((results, setup.model_name()))
+    }
+}
+
 /// Runs `detector compare`.
 pub fn run(args: CompareArgs) -> anyhow::Result<()> {
     let arming = args
@@ -63,23 +107,20 @@ pub fn run(args: CompareArgs) -> anyhow::Result<()> {
         .as_deref()
         .map_or(Ok(STARTUP_END), super::run::arming_delay)?;
     let mut files = OutputDir::new(&args.out)?;
-    let setup = Setup::new(args.model)?;
     let cases = cases();
-    let mut results = Vec::with_capacity(cases.len());
-    // One case at a time in memory (its rows are large), its two runs in parallel.
-    for case in &cases {
-        let (plain, armed) = rayon::join(
-            || run_case(&setup, case, 0.0),
-            || run_case(&setup, case, arming),
-        );
-        let (plain, armed) = (plain?, armed?);
-        write_case(&mut files, Path::new(&case.folder()), &plain)?;
-        results.push(CaseResult {
-            case: *case,
-            plain: Summary::of(&plain, STARTUP_END),
-            armed: Summary::of(&armed, STARTUP_END),
-        });
-    }
+    let robot = Scenario::load(cases[0].scenario)?.robot;
+    let request = ArmRequest {
+        robot: &robot,
+        model: Some(args.model),
+        bound_samples: None,
+        max_samples: DEFAULT_MAX_SAMPLES,
+    };
+    let task = CompareTask {
+        cases: &cases,
+        arming,
+        files: &mut files,
+    };
+    let (results, model_name) = dispatch(request, task)??;
     let detection = detection_table(&results, arming);
     let identification = identification_table(&results);
     let report = format!(
@@ -90,7 +131,7 @@ pub fn run(args: CompareArgs) -> anyhow::Result<()> {
          ## Identification\n\n\
          Force error of each push, mean ‖f̂ − f‖/‖f‖ over its second half: from r as it is / \
          bias-compensated (— when the push was not detected).\n\n{identification}",
-        setup.model_name()
+        model_name
     );
     files.write(Path::new("compare.md"), report.as_bytes())?;
     files.commit()?;

@@ -1,8 +1,10 @@
 //! `detector paper`: every experiment of the paper, and the report.
 
 use detector::choice::ModelChoice;
-use detector::experiment::Setup;
-use detector::report::paper::{PAPER, row_cells, text_table};
+use detector::experiment::{
+    ArmRequest, ArmTask, DEFAULT_MAX_SAMPLES, NominalModel, RunOutcome, Setup, dispatch,
+};
+use detector::report::paper::{Cell, PAPER, PaperRow, row_cells, text_table};
 use detector::report::{OutputDir, write_run};
 use detector::scenario::Scenario;
 use std::path::{Path, PathBuf};
@@ -28,36 +30,21 @@ pub struct PaperArgs {
 /// Runs `detector paper`.
 pub fn run(args: PaperArgs) -> anyhow::Result<()> {
     let mut files = OutputDir::new(&args.out)?;
-    let setup = Setup::new(args.model)?;
-    let mut outcomes = Vec::with_capacity(PAPER.len());
-    for row in &PAPER {
-        let scenario = Scenario::load(row.variant.scenario)?;
-        outcomes.push((row, setup.run(&scenario, row.variant.estimator)?));
-    }
-    let mut table = Vec::with_capacity(PAPER.len());
-    let mut summaries = Vec::with_capacity(PAPER.len());
-    for (row, outcome) in &outcomes {
-        let summary = write_run(&mut files, Path::new(row.variant.folder), outcome)?;
-        table.push((**row, row_cells(&outcome.detections, row)));
-        summaries.push(summary);
-    }
-    let figure3 = detector::report::plot::velocity_error_svg(
-        &[
-            (
-                "ideal: reduced-order observer".to_owned(),
-                outcomes[0].1.rows.as_slice(),
-            ),
-            (
-                "ideal: finite differences".to_owned(),
-                outcomes[1].1.rows.as_slice(),
-            ),
-        ],
-        &outcomes[0].1.phases,
-        detector::scenario::STARTUP_END,
-    )?;
-    files.write(Path::new("velocity_error_ideal.svg"), figure3.as_bytes())?;
-    let report = detector::report::markdown::paper_report(&setup, &table, &summaries, &PAPER);
-    files.write(Path::new("report.md"), report.as_bytes())?;
+    let scenarios = PAPER
+        .iter()
+        .map(|row| Scenario::load(row.variant.scenario))
+        .collect::<Result<Vec<_>, _>>()?;
+    let request = ArmRequest {
+        robot: &scenarios[0].robot,
+        model: Some(args.model),
+        bound_samples: None,
+        max_samples: DEFAULT_MAX_SAMPLES,
+    };
+    let task = PaperTask {
+        scenarios: &scenarios,
+        files: &mut files,
+    };
+    let table = dispatch(request, task)??;
     files.commit()?;
     let report_path = args.out.join("report.md");
     super::stdout::print(&format!(
@@ -65,4 +52,51 @@ pub fn run(args: PaperArgs) -> anyhow::Result<()> {
         text_table(&table),
         report_path.display()
     ))
+}
+
+/// The five variants on the Table 1 arm, their outputs and the report written into `files`;
+/// the detection table.
+struct PaperTask<'a> {
+    scenarios: &'a [Scenario],
+    files: &'a mut OutputDir,
+}
+
+impl ArmTask for PaperTask<'_> {
+    type Output = anyhow::Result<Vec<(PaperRow, Vec<Cell>)>>;
+
+    fn run<M: NominalModel<N> + 'static, const N: usize>(
+        self,
+        setup: Setup<M, N>,
+    ) -> Self::Output {
+        let files = self.files;
+        let mut outcomes: Vec<(&PaperRow, RunOutcome<N>)> = Vec::with_capacity(PAPER.len());
+        for (row, scenario) in PAPER.iter().zip(self.scenarios) {
+            outcomes.push((row, setup.run(scenario, row.variant.estimator)?));
+        }
+        let mut table = Vec::with_capacity(PAPER.len());
+        let mut summaries = Vec::with_capacity(PAPER.len());
+        for (row, outcome) in &outcomes {
+            let summary = write_run(files, Path::new(row.variant.folder), outcome)?;
+            table.push((**row, row_cells(&outcome.detections, row)));
+            summaries.push(summary);
+        }
+        let figure3 = detector::report::plot::velocity_error_svg(
+            &[
+                (
+                    "ideal: reduced-order observer".to_owned(),
+                    outcomes[0].1.rows.as_slice(),
+                ),
+                (
+                    "ideal: finite differences".to_owned(),
+                    outcomes[1].1.rows.as_slice(),
+                ),
+            ],
+            &outcomes[0].1.phases,
+            detector::scenario::STARTUP_END,
+        )?;
+        files.write(Path::new("velocity_error_ideal.svg"), figure3.as_bytes())?;
+        let report = detector::report::markdown::paper_report(&setup, &table, &summaries, &PAPER);
+        files.write(Path::new("report.md"), report.as_bytes())?;
+        Ok(table)
+    }
 }

@@ -1,8 +1,8 @@
 //! `detector run`: one scenario, simulated and written out.
 
 use detector::choice::{DetectorKind, EstimatorKind, ModelChoice};
-use detector::experiment::{DEFAULT_MAX_SAMPLES, Setup};
-use detector::report::{OutputDir, write_run};
+use detector::experiment::{ArmRequest, ArmTask, DEFAULT_MAX_SAMPLES, NominalModel, Setup, dispatch};
+use detector::report::{OutputDir, Summary, write_run};
 use detector::scenario::Scenario;
 use std::path::{Path, PathBuf};
 
@@ -20,8 +20,9 @@ run of the same scenario without its forces: margin × the largest |r_i| after t
 (`detection.momentum_margin`, default 2), never below `detection.momentum_floor` (default 0.1 N·m)."
 )]
 pub struct RunArgs {
-    /// A built-in scenario (`ideal`, `uncertain`, `compliant`) or the path of a scenario TOML
-    /// file (see detector/scenarios/ideal.toml for every key).
+    /// A built-in scenario (`ideal`, `uncertain`, `compliant` on the Table 1 arm; `puma560-pick`,
+    /// `panda7-pick` and their `-ideal` variants) or the path of a scenario TOML file (see
+    /// detector/scenarios/ideal.toml for every key, docs/arms.md for other arms).
     pub scenario: String,
     /// Velocity estimator: the reduced-order observer (eq. 19), backward finite differences, or
     /// the plant's true velocity (a reference).
@@ -42,9 +43,11 @@ pub struct RunArgs {
     #[arg(long)]
     pub bias_compensation: bool,
     /// Dynamics model of the controller, observer, residuals and plant: the closed form
-    /// generated at build time, or the generic recursive Newton–Euler path.
-    #[arg(long, value_enum, default_value_t)]
-    pub model: ModelChoice,
+    /// generated at build time, or the generic recursive Newton–Euler path (any description)
+    /// [default: generated when the scenario's robot has a built-in generated model, else
+    /// newton-euler].
+    #[arg(long, value_enum)]
+    pub model: Option<ModelChoice>,
     /// Output folder [default: out/SCENARIO-ESTIMATOR, with -DETECTOR appended for another
     /// detector than energy, SCENARIO being the file stem for a path].
     #[arg(long, value_name = "DIR")]
@@ -87,9 +90,37 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         PathBuf::from("out").join(format!("{stem}-{estimator}{suffix}"))
     });
     let mut files = OutputDir::new(&out)?;
-    let setup = Setup::new(args.model)?.with_max_samples(args.max_samples);
-    let outcome = setup.run(&scenario, estimator)?;
-    let summary = write_run(&mut files, Path::new(""), &outcome)?;
+    let request = ArmRequest {
+        robot: &scenario.robot,
+        model: args.model,
+        bound_samples: scenario.observer.bound_samples,
+        max_samples: args.max_samples,
+    };
+    let task = RunTask {
+        scenario: &scenario,
+        estimator,
+        files: &mut files,
+    };
+    let summary = dispatch(request, task)??;
     files.commit()?;
     super::stdout::print(&format!("{}\n", serde_json::to_string_pretty(&summary)?))
+}
+
+/// One run on the scenario's arm, its outputs written into `files`.
+struct RunTask<'a> {
+    scenario: &'a Scenario,
+    estimator: EstimatorKind,
+    files: &'a mut OutputDir,
+}
+
+impl ArmTask for RunTask<'_> {
+    type Output = anyhow::Result<Summary>;
+
+    fn run<M: NominalModel<N> + 'static, const N: usize>(
+        self,
+        setup: Setup<M, N>,
+    ) -> Self::Output {
+        let outcome = setup.run(self.scenario, self.estimator)?;
+        Ok(write_run(self.files, Path::new(""), &outcome)?)
+    }
 }

@@ -3,12 +3,13 @@
 
 use detector::choice::{DetectorKind, EstimatorKind, ModelChoice};
 use detector::experiment::DEFAULT_MAX_SAMPLES;
-use detector::experiment::Setup;
+use detector::experiment::{ArmRequest, ArmTask, NominalModel, Setup, dispatch};
 use detector::report::OutputDir;
 use detector::scenario::Scenario;
 use detector::sweep::values::{Bound, Cap, parse_counts, parse_names, parse_reals};
 use detector::sweep::{
-    DEFAULT_MAX_POINTS, DEFAULT_MAX_THRESHOLDS, Grid, Limits, Sweep, plot, table, tradeoff,
+    DEFAULT_MAX_POINTS, DEFAULT_MAX_THRESHOLDS, Grid, Limits, PointOutcome, Sweep, plot, table,
+    tradeoff,
 };
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal as _;
@@ -80,9 +81,11 @@ pub struct SweepArgs {
     /// Seed of the sensor noise, the same for every grid point [default: the scenario's].
     #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
-    /// Dynamics model of the controller, observer, residuals and plant.
-    #[arg(long, value_enum, default_value_t)]
-    pub model: ModelChoice,
+    /// Dynamics model of the controller, observer, residuals and plant: the closed form
+    /// generated at build time, or the generic recursive Newton–Euler path [default: generated
+    /// when the scenario's robot has a built-in generated model, else newton-euler].
+    #[arg(long, value_enum)]
+    pub model: Option<ModelChoice>,
     /// Output folder.
     #[arg(long, value_name = "DIR", default_value = "out/sweep")]
     pub out: PathBuf,
@@ -106,7 +109,7 @@ pub struct SweepArgs {
 const ANNOUNCED_SAMPLES: f64 = 2e6;
 
 /// `sweep: N grid points, M simulations of K samples each, about T on P threads` on stderr.
-fn announce(sweep: &Sweep<'_>, setup: &Setup) {
+fn announce<M: NominalModel<N>, const N: usize>(sweep: &Sweep<'_>, setup: &Setup<M, N>) {
     let (least, most) = sweep.samples_per_simulation();
     let samples = if least == most {
         format!("{most}")
@@ -193,6 +196,43 @@ fn grid(args: &SweepArgs, scenario: &Scenario) -> anyhow::Result<Grid> {
     })
 }
 
+/// The sweep itself, on the scenario's arm: every grid point, with a progress bar on a
+/// terminal; the outcomes and the wall time.
+struct SweepTask<'a> {
+    scenario: &'a Scenario,
+    grid: &'a Grid,
+    limits: Limits,
+}
+
+impl ArmTask for SweepTask<'_> {
+    type Output = anyhow::Result<(Vec<PointOutcome>, std::time::Duration)>;
+
+    fn run<M: NominalModel<N> + 'static, const N: usize>(
+        self,
+        setup: Setup<M, N>,
+    ) -> Self::Output {
+        let sweep = Sweep::new(&setup, self.scenario, self.grid, &self.limits)?;
+        if sweep.total_samples() > ANNOUNCED_SAMPLES {
+            announce(&sweep, &setup);
+        }
+        let progress = if std::io::stderr().is_terminal() {
+            ProgressBar::new(self.grid.len() as u64).with_style(
+                ProgressStyle::with_template(
+                    "{bar:40.cyan/blue} {pos}/{len} grid points, {elapsed} elapsed, ETA {eta}",
+                )?
+                .progress_chars("=> "),
+            )
+        } else {
+            ProgressBar::hidden()
+        };
+        let started = Instant::now();
+        let outcomes = sweep.run(&setup, &|n| progress.inc(n))?;
+        let elapsed = started.elapsed();
+        progress.finish_and_clear();
+        Ok((outcomes, elapsed))
+    }
+}
+
 /// Runs `detector sweep`.
 pub fn run(args: SweepArgs) -> anyhow::Result<()> {
     let mut scenario = Scenario::load(&args.scenario)?;
@@ -201,30 +241,22 @@ pub fn run(args: SweepArgs) -> anyhow::Result<()> {
     }
     let grid = grid(&args, &scenario)?;
     let mut files = OutputDir::new(&args.out)?;
-    let setup = Setup::new(args.model)?.with_max_samples(args.max_samples);
     let limits = Limits {
         max_points: args.max_points,
         max_thresholds: args.max_thresholds,
     };
-    let sweep = Sweep::new(&setup, &scenario, &grid, &limits)?;
-    if sweep.total_samples() > ANNOUNCED_SAMPLES {
-        announce(&sweep, &setup);
-    }
-
-    let progress = if std::io::stderr().is_terminal() {
-        ProgressBar::new(grid.len() as u64).with_style(
-            ProgressStyle::with_template(
-                "{bar:40.cyan/blue} {pos}/{len} grid points, {elapsed} elapsed, ETA {eta}",
-            )?
-            .progress_chars("=> "),
-        )
-    } else {
-        ProgressBar::hidden()
+    let request = ArmRequest {
+        robot: &scenario.robot,
+        model: args.model,
+        bound_samples: scenario.observer.bound_samples,
+        max_samples: args.max_samples,
     };
-    let started = Instant::now();
-    let outcomes = sweep.run(&setup, &|n| progress.inc(n))?;
-    let elapsed = started.elapsed();
-    progress.finish_and_clear();
+    let task = SweepTask {
+        scenario: &scenario,
+        grid: &grid,
+        limits,
+    };
+    let (outcomes, elapsed) = dispatch(request, task)??;
     if let Some(first) = outcomes.iter().find_map(|o| o.result.as_ref().err())
         && outcomes.iter().all(|o| o.result.is_err())
     {

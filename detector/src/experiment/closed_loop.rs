@@ -1,77 +1,156 @@
-//! One scenario's closed loop (the paper's Fig. 1): plant, encoders, the core's detector cycle
-//! and the desired motion, built once and simulated under any forces, encoders and collision
-//! detector.
+//! One scenario's closed loop (the paper's Fig. 1): plant, contact points, encoders, the
+//! core's detector cycle and the desired motion, built once and simulated under any forces,
+//! encoders and collision detector.
 
 use super::ExperimentError;
+use super::setup::{NominalModel, Setup};
 use crate::choice::EstimatorKind;
 use crate::kinematics::InverseKinematics;
-use crate::scenario::Scenario;
+use crate::scenario::{JointValues, Scenario};
 use crate::sensor::{Encoders, SensorSection};
-use crate::simulation::{ForceSchedule, Plant, Row, State, simulate_with_sensor};
-use crate::trajectory::JointReference;
+use crate::simulation::{Contacts, ForceSchedule, Plant, Row, State, simulate_with_sensor};
+use crate::trajectory::{DesiredMotion, JointPath, JointReference, Trajectory};
 use detector_core::collision::{Arming, Detector, EnergyThreshold};
 use detector_core::control::{FeedbackLinearization, Reference};
 use detector_core::cycle::DetectorCycle;
-use detector_core::kinematics::ElbowArm;
 use detector_core::residual::{EnergyResidual, MomentumResidual};
-use dynamics::{DynamicsModel, MassScaled};
+use dynamics::MassScaled;
 
-/// One scenario's closed loop (plant, encoders, detector cycle, desired motion), built once
-/// and simulated under any forces, encoders and collision detector.
-pub(super) struct ClosedLoop<'a, M> {
+/// One scenario's closed loop (plant, contacts, encoders, detector cycle, desired motion),
+/// built once and simulated under any forces, encoders and collision detector.
+pub(super) struct ClosedLoop<'a, M, const N: usize> {
     scenario: &'a Scenario,
     estimator: EstimatorKind,
     model: &'a M,
     plant_model: MassScaled<M>,
-    arm: ElbowArm,
+    contacts: Contacts<N>,
     k0: f64,
-    q0: [f64; 3],
-    reference: JointReference,
-    energy: EnergyResidual<3>,
-    momentum: MomentumResidual<3>,
-    controller: FeedbackLinearization<3>,
+    q0: [f64; N],
+    qd0: [f64; N],
+    desired: DesiredMotion,
+    energy: EnergyResidual<N>,
+    momentum: MomentumResidual<N>,
+    controller: FeedbackLinearization<N>,
     arming: Arming,
 }
 
-impl<'a, M: DynamicsModel<3> + Clone> ClosedLoop<'a, M> {
+impl<'a, M: NominalModel<N>, const N: usize> ClosedLoop<'a, M, N> {
     pub(super) fn new(
+        setup: &'a Setup<M, N>,
         scenario: &'a Scenario,
         estimator: EstimatorKind,
-        model: &'a M,
-        arm: &ElbowArm,
         k0: f64,
     ) -> Result<Self, ExperimentError> {
-        let setup = |message: String| ExperimentError::Setup {
+        let setup_error = |message: String| ExperimentError::Setup {
             scenario: scenario.source.clone(),
             message,
         };
-        let branch = scenario.initial.branch;
-        let q0 = arm
-            .inverse(&scenario.initial.position, branch)
-            .map_err(|error| ExperimentError::InitialPosition {
-                scenario: scenario.source.clone(),
-                error,
-            })?;
+        let joints = |key: &str, values: &JointValues| -> Result<[f64; N], ExperimentError> {
+            values.array().ok_or_else(|| {
+                setup_error(format!(
+                    "`{key}`: {} values for an arm of {N} joints",
+                    values.values().len()
+                ))
+            })
+        };
+        let initial = &scenario.initial;
+        let (q0, branch) = match (&initial.q, &initial.position, setup.elbow()) {
+            (Some(q), _, _) => (joints("initial.q", q)?, None),
+            (None, Some(position), Some(elbow)) => {
+                let branch = initial.branch.ok_or_else(|| {
+                    setup_error("`initial.branch`: missing with `initial.position`".into())
+                })?;
+                let q = elbow.inverse(position, branch).map_err(|error| {
+                    ExperimentError::InitialPosition {
+                        scenario: scenario.source.clone(),
+                        error,
+                    }
+                })?;
+                let q = <[f64; N]>::try_from(q.as_slice())
+                    .map_err(|_| setup_error("`initial.position`: the elbow arm has 3 joints".into()))?;
+                (q, Some(branch))
+            }
+            (None, _, _) => {
+                return Err(setup_error(
+                    "`initial`: give `initial.q` (or, for the elbow arm, `initial.position` and `initial.branch`)".into(),
+                ));
+            }
+        };
+        let qd0 = match &initial.velocity {
+            Some(velocity) => joints("initial.velocity", velocity)?,
+            None => [0.0; N],
+        };
+        let desired = match &scenario.trajectory {
+            Trajectory::Joint(segments) => DesiredMotion::Joint(
+                JointPath::new(&q0, segments)
+                    .map_err(|error| setup_error(format!("`trajectory`: {error}")))?,
+            ),
+            Trajectory::Cartesian(path) => {
+                let Some(elbow) = setup.elbow() else {
+                    return Err(setup_error(format!(
+                        "`trajectory`: a Cartesian path needs the elbow arm, and robot `{}` is not one",
+                        setup.robot().name()
+                    )));
+                };
+                // The branch of q(0) when the scenario gives q(0) itself.
+                let branch = match branch {
+                    Some(branch) => branch,
+                    None => <&[f64; 3]>::try_from(q0.as_slice())
+                        .ok()
+                        .map(|q| elbow.branch(q))
+                        .transpose()
+                        .map_err(|error| {
+                            setup_error(format!("`initial.q`: no inverse-kinematics branch for the Cartesian path: {error}"))
+                        })?
+                        .ok_or_else(|| setup_error("`initial.q`: the elbow arm has 3 joints".into()))?,
+                };
+                // The loop maps the path to the joint space at every sample and stops with the
+                // time of the first point out of reach or too close to a singularity.
+                DesiredMotion::Cartesian(JointReference::new(path.clone(), *elbow, branch))
+            }
+        };
+        let tip = setup.robot().tip_frame();
+        let tip_point = setup
+            .point(tip, [0.0; 3])
+            .ok_or_else(|| setup_error(format!("frame `{tip}`: not a frame of a moving link")))?;
+        let force_points = scenario
+            .force
+            .iter()
+            .enumerate()
+            .map(|(i, force)| {
+                let frame = force.link.as_deref().unwrap_or(tip);
+                setup
+                    .point(frame, force.point.unwrap_or([0.0; 3]))
+                    .ok_or_else(|| {
+                        setup_error(format!(
+                            "`force[{i}].link` = {frame:?}: not a frame of a moving link of robot `{}`",
+                            setup.robot().name()
+                        ))
+                    })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
         Ok(ClosedLoop {
             scenario,
             estimator,
-            model,
-            plant_model: MassScaled::new(model.clone(), scenario.plant.mass_scale)
-                .map_err(|error| setup(error.to_string()))?,
-            arm: *arm,
+            model: setup.model(),
+            plant_model: MassScaled::new(setup.model().clone(), scenario.plant.mass_scale)
+                .map_err(|error| setup_error(error.to_string()))?,
+            contacts: Contacts::new(tip_point, force_points),
             k0,
             q0,
-            // The loop maps the path to the joint space at every sample and stops with the
-            // time of the first point out of reach or too close to a singularity.
-            reference: JointReference::new(scenario.trajectory.clone(), *arm, branch),
+            qd0,
+            desired,
             energy: EnergyResidual::new(scenario.residual.k_sigma)
-                .map_err(|error| setup(error.to_string()))?,
-            momentum: MomentumResidual::new(scenario.residual.k_r)
-                .map_err(|error| setup(error.to_string()))?,
-            controller: FeedbackLinearization::new(scenario.controller.kp, scenario.controller.kd)
-                .map_err(|error| setup(error.to_string()))?,
+                .map_err(|error| setup_error(error.to_string()))?,
+            momentum: MomentumResidual::new(joints("residual.k_r", &scenario.residual.k_r)?)
+                .map_err(|error| setup_error(error.to_string()))?,
+            controller: FeedbackLinearization::new(
+                joints("controller.kp", &scenario.controller.kp)?,
+                joints("controller.kd", &scenario.controller.kd)?,
+            )
+            .map_err(|error| setup_error(error.to_string()))?,
             arming: Arming::new(scenario.detection.arming_delay)
-                .map_err(|error| setup(error.to_string()))?,
+                .map_err(|error| setup_error(error.to_string()))?,
         })
     }
 
@@ -82,21 +161,26 @@ impl<'a, M: DynamicsModel<3> + Clone> ClosedLoop<'a, M> {
         }
     }
 
+    /// Where the forces act.
+    pub(super) fn contacts(&self) -> &Contacts<N> {
+        &self.contacts
+    }
+
     /// One run from the initial state under `forces`, read by encoders as `sensor` describes,
     /// with `detector`.
     pub(super) fn simulate(
         &self,
         forces: &ForceSchedule,
         sensor: &SensorSection,
-        detector: Detector<3>,
-    ) -> Result<Vec<Row<3>>, ExperimentError> {
+        detector: Detector<N>,
+    ) -> Result<Vec<Row<N>>, ExperimentError> {
         let scenario = self.scenario;
         let mut plant = Plant::new(
             self.plant_model.clone(),
-            self.arm,
+            self.contacts.clone(),
             State {
                 q: self.q0,
-                qd: scenario.initial.velocity,
+                qd: self.qd0,
             },
         );
         let estimator = self
@@ -114,11 +198,11 @@ impl<'a, M: DynamicsModel<3> + Clone> ClosedLoop<'a, M> {
         .with_detector(detector, self.arming);
         let mut encoders =
             Encoders::new(sensor).map_err(|error| self.setup_error(error.to_string()))?;
-        // Each q_d taken within π of the previous one (of q(0) first): continuous where a
-        // joint of the path crosses ±π.
+        // Each Cartesian q_d taken within π of the previous one (of q(0) first): continuous
+        // where a joint of the path crosses ±π.
         let mut previous = self.q0;
         let desired = |t: f64| {
-            self.reference.sample_near(t, &previous).map(|s| {
+            self.desired.sample_near(t, &previous).map(|s| {
                 previous = s.q;
                 Reference {
                     q: s.q,
@@ -143,7 +227,7 @@ impl<'a, M: DynamicsModel<3> + Clone> ClosedLoop<'a, M> {
     }
 
     /// The paper's detector, Π(σ) of eq. 25 with the scenario's threshold ρ.
-    pub(super) fn energy_detector(&self) -> Detector<3> {
+    pub(super) fn energy_detector(&self) -> Detector<N> {
         Detector::Energy(EnergyThreshold {
             threshold: self.scenario.detection.threshold,
         })

@@ -51,7 +51,8 @@ pub enum ExperimentError {
     },
 }
 
-/// Why the shared setup could not be built (a broken built-in description or model).
+/// Why the shared setup of an arm could not be built (a model that is not built in, a joint
+/// count beyond the lab's, bounds that cannot be computed); the message names the robot.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("setting up the elbow3r arm: {0}")]
+#[error("{0}")]
 pub struct SetupError(pub String);

@@ -1,4 +1,4 @@
-//! One run of a scenario end to end (the paper's Fig. 1): the desired path mapped to the
+//! One run of a scenario end to end on any arm (the paper's Fig. 1): the desired motion in the
 //! joint space, the true plant (the nominal model with the scenario's mass scale), its joint
 //! encoders, the digital detector cycle of the core with the chosen velocity estimator and
 //! collision detector, the detections found in the result, and the isolation and
@@ -15,16 +15,20 @@
 //! - the closed loop of one scenario, built once and simulated under any forces, encoders and
 //!   collision detector;
 //! - [`run`] and [`simulate`]: the run pipeline;
-//! - [`Setup`]: the nominal model chosen by a [`crate::choice::ModelChoice`], the arm and its
-//!   observer bounds, shared by every run.
+//! - [`Setup`]: the robot, its nominal model chosen by a [`crate::choice::ModelChoice`], its
+//!   kinematics and observer bounds, shared by every run on it;
+//! - [`dispatch`]: the setup of a robot known at run time, and a task ([`ArmTask`]) run on it,
+//!   generic over the joint count N.
 
 mod closed_loop;
+mod dispatch;
 mod error;
 mod outcome;
 mod run;
 mod setup;
 
+pub use dispatch::{ArmRequest, ArmTask, dispatch};
 pub use error::{ExperimentError, SetupError};
 pub use outcome::RunOutcome;
 pub use run::{run, simulate};
-pub use setup::{DEFAULT_MAX_SAMPLES, Setup};
+pub use setup::{DEFAULT_MAX_SAMPLES, NominalModel, Setup};

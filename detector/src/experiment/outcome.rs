@@ -1,5 +1,6 @@
 //! Everything one run produced: its parameters, rows, detections and identification.
 
+use crate::bounds::{BoundsMethod, ObserverBounds};
 use crate::calibration::MomentumCalibration;
 use crate::choice::{DetectorKind, EstimatorKind};
 use crate::detection::{Detections, Phase};
@@ -12,10 +13,16 @@ use crate::simulation::Row;
 pub struct RunOutcome<const N: usize> {
     /// Scenario name.
     pub scenario: String,
+    /// The robot's name.
+    pub robot: String,
     /// Estimator used.
     pub estimator: EstimatorKind,
     /// Name of the nominal dynamics model (`generated`, `newton-euler`).
     pub model: String,
+    /// The observer bounds of the nominal model (eqs. 3, 5).
+    pub bounds: ObserverBounds<N>,
+    /// How they were found.
+    pub bounds_method: BoundsMethod,
     /// Threshold ρ \[W\].
     pub threshold: f64,
     /// Collision detector.
@@ -47,5 +54,5 @@ pub struct RunOutcome<const N: usize> {
     /// Events and pushes.
     pub detections: Detections,
     /// Isolation and identification of the events, force errors of the pushes.
-    pub identification: Identification,
+    pub identification: Identification<N>,
 }

@@ -3,6 +3,7 @@
 //! and its contacts isolated and identified.
 
 use super::closed_loop::ClosedLoop;
+use super::setup::{NominalModel, Setup};
 use super::{ExperimentError, RunOutcome};
 use crate::choice::{DetectorKind, EstimatorKind};
 use crate::detection::detect;
@@ -11,21 +12,18 @@ use crate::scenario::Scenario;
 use crate::sensor::SensorSection;
 use crate::simulation::{ForceSchedule, Row};
 use detector_core::collision::MomentumThresholds;
-use detector_core::kinematics::ElbowArm;
-use dynamics::DynamicsModel;
 
 /// Simulates `scenario`'s closed loop alone (the paper's Fig. 1: plant, encoders, detector
 /// cycle with the velocity estimator `estimator` and the energy detector Π(σ) of eq. 25), the
 /// other arguments as for [`run`]: the rows [`run`] records for a scenario with the energy
 /// detector, without the calibration, detection and identification that follow.
-pub fn simulate<M: DynamicsModel<3> + Clone>(
+pub fn simulate<M: NominalModel<N>, const N: usize>(
+    setup: &Setup<M, N>,
     scenario: &Scenario,
     estimator: EstimatorKind,
-    model: &M,
-    arm: &ElbowArm,
     k0: f64,
-) -> Result<Vec<Row<3>>, ExperimentError> {
-    let closed_loop = ClosedLoop::new(scenario, estimator, model, arm, k0)?;
+) -> Result<Vec<Row<N>>, ExperimentError> {
+    let closed_loop = ClosedLoop::new(setup, scenario, estimator, k0)?;
     closed_loop.simulate(
         &closed_loop.forces()?,
         &scenario.sensor,
@@ -33,26 +31,36 @@ pub fn simulate<M: DynamicsModel<3> + Clone>(
     )
 }
 
-/// Runs `scenario` with the velocity estimator `estimator`, the nominal dynamics `model`
-/// (named `model_name` in reports) for the controller, observer and residuals, the same model
-/// scaled by the scenario's mass scale as the plant, the elbow kinematics `arm`, and the
+/// Runs `scenario` on the arm of `setup` with the velocity estimator `estimator`: its nominal
+/// dynamics for the controller, observer and residuals, the same model scaled by the
+/// scenario's mass scale as the plant, the forces at their points of the links, and the
 /// observer gain `k0` \[1/s\]; the collision detector, its thresholds and arming delay, and
 /// bias compensation come from the scenario's `[detection]` and `[identification]`.
-pub fn run<M: DynamicsModel<3> + Clone>(
+pub fn run<M: NominalModel<N>, const N: usize>(
+    setup: &Setup<M, N>,
     scenario: &Scenario,
     estimator: EstimatorKind,
-    model: &M,
-    model_name: &str,
-    arm: &ElbowArm,
     k0: f64,
-) -> Result<RunOutcome<3>, ExperimentError> {
-    let closed_loop = ClosedLoop::new(scenario, estimator, model, arm, k0)?;
+) -> Result<RunOutcome<N>, ExperimentError> {
+    let closed_loop = ClosedLoop::new(setup, scenario, estimator, k0)?;
     let forces = closed_loop.forces()?;
     let detection = &scenario.detection;
     let threshold = detection.threshold;
     let paper_detector = closed_loop.energy_detector();
     let needs_thresholds = detection.detector.uses_momentum();
-    let (momentum_thresholds, momentum_calibration) = match detection.momentum_thresholds {
+    let given = match &detection.momentum_thresholds {
+        Some(values) => Some(values.array::<N>().ok_or_else(|| {
+            closed_loop.setup_error(format!(
+                "`detection.momentum_thresholds`: {} values for an arm of {N} joints",
+                values.values().len()
+            ))
+        })?),
+        None => None,
+    };
+    let k_r = scenario.residual.k_r.array::<N>().ok_or_else(|| {
+        closed_loop.setup_error(format!("`residual.k_r`: not {N} values"))
+    })?;
+    let (momentum_thresholds, momentum_calibration) = match given {
         Some(thresholds) => (Some(thresholds), None),
         None if !needs_thresholds => (None, None),
         None => {
@@ -79,17 +87,17 @@ pub fn run<M: DynamicsModel<3> + Clone>(
     let phases = scenario.phases();
     let grace_gain = detection
         .detector
-        .grace_gain(scenario.residual.k_sigma, &scenario.residual.k_r);
+        .grace_gain(scenario.residual.k_sigma, &k_r);
     let detections = detect(&rows, forces.forces(), &phases, grace_gain);
     // Bias compensation latches r five time constants of its filter before an event: a step
     // contact that takes r above its threshold at all does so within them.
     let baseline_lookback =
-        5.0 / DetectorKind::Momentum.grace_gain(scenario.residual.k_sigma, &scenario.residual.k_r);
+        5.0 / DetectorKind::Momentum.grace_gain(scenario.residual.k_sigma, &k_r);
     let identification = identify(
         &rows,
         &detections,
-        forces.forces(),
-        arm,
+        &forces,
+        closed_loop.contacts(),
         momentum_thresholds
             .map(|thresholds| MomentumThresholds { thresholds })
             .as_ref(),
@@ -98,8 +106,11 @@ pub fn run<M: DynamicsModel<3> + Clone>(
     );
     Ok(RunOutcome {
         scenario: scenario.name.clone(),
+        robot: setup.robot().name().to_owned(),
         estimator,
-        model: model_name.to_owned(),
+        model: setup.model_name(),
+        bounds: *setup.bounds(),
+        bounds_method: setup.bounds_method(),
         threshold,
         detector: detection.detector,
         momentum_thresholds,
@@ -108,7 +119,7 @@ pub fn run<M: DynamicsModel<3> + Clone>(
         sample_rate_hz: scenario.sample_rate_hz,
         mass_scale: scenario.plant.mass_scale,
         k_sigma: scenario.residual.k_sigma,
-        k_r: scenario.residual.k_r,
+        k_r,
         k0,
         sensor: scenario.sensor,
         phases,

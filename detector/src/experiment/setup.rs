@@ -1,74 +1,83 @@
-//! What every run of the Table 1 arm shares: the nominal model chosen by a [`ModelChoice`],
-//! the arm's kinematics and the observer bounds over its joint space.
+//! What every run on one arm shares: its robot, the nominal model (generated or Newton–Euler,
+//! as a [`ModelChoice`] names it), the chain its contact points are computed on, the elbow
+//! arm's closed forms when the robot is the Table 1 arm, and the observer bounds over its
+//! joint space.
 
 use super::{ExperimentError, RunOutcome, SetupError, run, simulate};
-use crate::bounds::{
-    BoundsError, DEFAULT_GRID_POINTS, JointSpace, ObserverBounds, observer_bounds,
-};
+use crate::bounds::{BoundsError, BoundsMethod, ObserverBounds, arm_bounds};
 use crate::choice::{EstimatorKind, ModelChoice};
-use crate::kinematics::FromDescription;
+use crate::kinematics::ElbowArm;
+use crate::robot::Robot;
 use crate::scenario::Scenario;
-use crate::simulation::Row;
-use detector_core::kinematics::ElbowArm;
-use dynamics::Elbow3R;
+use crate::simulation::{ArmPoint, ChainPoint, Row};
 use dynamics::description::validate::short;
-
-/// The nominal model, whichever was chosen.
-#[derive(Debug, Clone)]
-enum Nominal {
-    Generated(Elbow3R),
-    NewtonEuler(Box<dynamics::NewtonEuler<3>>),
-}
+use dynamics::{Chain, DynamicsModel, Elbow3R};
 
 /// The most samples a run may have unless raised ([`Setup::with_max_samples`], `--max-samples`):
-/// a 1000 s run at 1 kHz, 77 times the paper's. A run holds about 250 bytes per sample, and
-/// `detector run` writes about 500 bytes per sample into `timeseries.csv`.
+/// a 1000 s run at 1 kHz, 77 times the paper's. A run holds about 250 bytes per sample (more
+/// with more joints), and `detector run` writes about 500 bytes per sample into
+/// `timeseries.csv`.
 pub const DEFAULT_MAX_SAMPLES: usize = 1_000_000;
 
-/// What every run of the Table 1 arm shares: the nominal model, the arm's kinematics and the
-/// observer bounds computed over its joint space (computed once), and the most samples a run
-/// may have.
+/// A nominal dynamics model the lab runs: any [`DynamicsModel`] that can be cloned into each
+/// run and shared between threads.
+pub trait NominalModel<const N: usize>: DynamicsModel<N> + Clone + Send + Sync {}
+
+impl<const N: usize, M: DynamicsModel<N> + Clone + Send + Sync> NominalModel<N> for M {}
+
+/// What every run on one arm shares: the robot, the nominal model, its chain, the elbow arm's
+/// closed forms (the Table 1 arm only), the observer bounds computed once, and the most samples
+/// a run may have.
 #[derive(Debug, Clone)]
-pub struct Setup {
+pub struct Setup<M, const N: usize> {
+    robot: Robot,
     choice: ModelChoice,
-    nominal: Nominal,
-    arm: ElbowArm,
-    bounds: ObserverBounds<3>,
+    model: M,
+    chain: Chain<N>,
+    elbow: Option<ElbowArm>,
+    bounds: ObserverBounds<N>,
+    bounds_method: BoundsMethod,
     max_samples: usize,
 }
 
-impl Setup {
-    /// The Table 1 arm (`elbow3r`) with the chosen nominal model.
-    pub fn new(choice: ModelChoice) -> Result<Setup, SetupError> {
-        let description = dynamics::robots::builtin("elbow3r")
-            .ok_or_else(|| SetupError("the built-in robot `elbow3r` is missing".into()))?;
-        let arm =
-            ElbowArm::from_description(&description).map_err(|e| SetupError(e.to_string()))?;
-        let nominal = match choice {
-            ModelChoice::Generated => Nominal::Generated(Elbow3R),
-            ModelChoice::NewtonEuler => Nominal::NewtonEuler(Box::new(
-                dynamics::NewtonEuler::<3>::new(&description)
-                    .map_err(|e| SetupError(e.to_string()))?,
-            )),
-        };
-        let space =
-            JointSpace::revolute(DEFAULT_GRID_POINTS).map_err(|e| SetupError(e.to_string()))?;
-        let bounds = match &nominal {
-            Nominal::Generated(model) => observer_bounds(model, &space),
-            Nominal::NewtonEuler(model) => observer_bounds(model.as_ref(), &space),
-        }
-        .map_err(|e| SetupError(format!("observer bounds: {e}")))?;
+impl Setup<Elbow3R, 3> {
+    /// The paper's Table 1 arm with its generated model.
+    pub fn table1() -> Result<Setup<Elbow3R, 3>, SetupError> {
+        let robot = Robot::resolve(crate::robot::DEFAULT_ROBOT, None)
+            .map_err(|error| SetupError(error.to_string()))?;
+        Setup::new(&robot, ModelChoice::Generated, Elbow3R, None)
+    }
+}
+
+impl<M: NominalModel<N>, const N: usize> Setup<M, N> {
+    /// The setup of `robot` (N joints) with its nominal `model`, named `choice` in reports;
+    /// the observer bounds over its joint space from `bound_samples` random configurations when
+    /// it has more than 3 joints ([`arm_bounds`]).
+    pub fn new(
+        robot: &Robot,
+        choice: ModelChoice,
+        model: M,
+        bound_samples: Option<usize>,
+    ) -> Result<Setup<M, N>, SetupError> {
+        let failed = |message: String| SetupError(format!("robot `{}`: {message}", robot.name()));
+        let chain = Chain::<N>::from_description(robot.description())
+            .map_err(|error| failed(error.to_string()))?;
+        let (bounds, bounds_method) = arm_bounds(&model, robot.description(), bound_samples)
+            .map_err(|error| failed(format!("observer bounds: {error}")))?;
         Ok(Setup {
+            robot: robot.clone(),
             choice,
-            nominal,
-            arm,
+            model,
+            chain,
+            elbow: robot.elbow(),
             bounds,
+            bounds_method,
             max_samples: DEFAULT_MAX_SAMPLES,
         })
     }
 
     /// The same setup with runs of up to `max_samples` samples.
-    pub fn with_max_samples(self, max_samples: usize) -> Setup {
+    pub fn with_max_samples(self, max_samples: usize) -> Setup<M, N> {
         Setup {
             max_samples,
             ..self
@@ -76,8 +85,18 @@ impl Setup {
     }
 
     /// Refuses a scenario with more samples than [`with_max_samples`](Self::with_max_samples)
-    /// allows, before anything is allocated.
+    /// allows, before anything is allocated, or for another robot than the setup's.
     pub fn check_samples(&self, scenario: &Scenario) -> Result<(), ExperimentError> {
+        if scenario.robot.description() != self.robot.description() {
+            return Err(ExperimentError::Setup {
+                scenario: scenario.source.clone(),
+                message: format!(
+                    "`robot`: the scenario is for robot `{}`, this setup for `{}`",
+                    scenario.robot.name(),
+                    self.robot.name()
+                ),
+            });
+        }
         let samples = scenario.timing().samples();
         if samples <= self.max_samples as f64 {
             return Ok(());
@@ -91,19 +110,53 @@ impl Setup {
         })
     }
 
-    /// The nominal model's name.
+    /// The nominal model's name (`generated`, `newton-euler`).
     pub fn model_name(&self) -> String {
         self.choice.to_string()
     }
 
+    /// The nominal model.
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
+    /// The robot.
+    pub fn robot(&self) -> &Robot {
+        &self.robot
+    }
+
+    /// The chain of the robot's description, for the kinematics of any point.
+    pub fn chain(&self) -> &Chain<N> {
+        &self.chain
+    }
+
+    /// The elbow arm's closed-form kinematics, when the robot is the Table 1 geometry.
+    pub fn elbow(&self) -> Option<&ElbowArm> {
+        self.elbow.as_ref()
+    }
+
     /// The observer bounds of the nominal model.
-    pub fn bounds(&self) -> &ObserverBounds<3> {
+    pub fn bounds(&self) -> &ObserverBounds<N> {
         &self.bounds
     }
 
-    /// The arm's kinematics.
-    pub fn arm(&self) -> &ElbowArm {
-        &self.arm
+    /// How the bounds were found.
+    pub fn bounds_method(&self) -> BoundsMethod {
+        self.bounds_method
+    }
+
+    /// The point `point` \[m\] of the robot's frame `frame`: the elbow arm's end effector in
+    /// closed form (its fast path) when that is the point, else through the chain; `None` for
+    /// a frame the robot does not have or one fixed to the base.
+    pub fn point(&self, frame: &str, point: [f64; 3]) -> Option<ArmPoint<N>> {
+        if let Some(elbow) = self.elbow
+            && frame == self.robot.tip_frame()
+            && point == [0.0; 3]
+        {
+            return Some(ArmPoint::ElbowTip(elbow));
+        }
+        let (body, placement) = self.robot.frame(frame)?;
+        ChainPoint::new(&self.chain, body, placement.apply(point)).map(ArmPoint::Chain)
     }
 
     /// The observer gain of `scenario` \[1/s\]: its `observer.k0` if given, else eq. 23,
@@ -122,16 +175,10 @@ impl Setup {
         &self,
         scenario: &Scenario,
         estimator: EstimatorKind,
-    ) -> Result<RunOutcome<3>, ExperimentError> {
+    ) -> Result<RunOutcome<N>, ExperimentError> {
         self.check_samples(scenario)?;
         let k0 = self.scenario_k0(scenario)?;
-        let name = self.model_name();
-        match &self.nominal {
-            Nominal::Generated(model) => run(scenario, estimator, model, &name, &self.arm, k0),
-            Nominal::NewtonEuler(model) => {
-                run(scenario, estimator, model.as_ref(), &name, &self.arm, k0)
-            }
-        }
+        run(self, scenario, estimator, k0)
     }
 
     /// Simulates the closed loop of `scenario` with `estimator` alone (see [`simulate`]).
@@ -139,15 +186,10 @@ impl Setup {
         &self,
         scenario: &Scenario,
         estimator: EstimatorKind,
-    ) -> Result<Vec<Row<3>>, ExperimentError> {
+    ) -> Result<Vec<Row<N>>, ExperimentError> {
         self.check_samples(scenario)?;
         let k0 = self.scenario_k0(scenario)?;
-        match &self.nominal {
-            Nominal::Generated(model) => simulate(scenario, estimator, model, &self.arm, k0),
-            Nominal::NewtonEuler(model) => {
-                simulate(scenario, estimator, model.as_ref(), &self.arm, k0)
-            }
-        }
+        simulate(self, scenario, estimator, k0)
     }
 
     /// [`Setup::k0`] as an error of the run.

@@ -75,15 +75,16 @@ impl fmt::Display for Branch {
     }
 }
 
-/// A joint position, velocity and acceleration at one instant.
+/// A joint position, velocity and acceleration at one instant, of an arm of N joints (the
+/// elbow's 3 by default).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct JointMotion {
-    /// q \[rad\], each in (−π, π] when it comes from the inverse kinematics.
-    pub q: [f64; 3],
-    /// q̇ \[rad/s\].
-    pub qd: [f64; 3],
-    /// q̈ \[rad/s²\].
-    pub qdd: [f64; 3],
+pub struct JointMotion<const N: usize = 3> {
+    /// q \[rad or m\], each angle in (−π, π] when it comes from the inverse kinematics.
+    pub q: [f64; N],
+    /// q̇ \[rad/s or m/s\].
+    pub qd: [f64; N],
+    /// q̈ \[rad/s² or m/s²\].
+    pub qdd: [f64; N],
 }
 
 /// The closed-form inverse kinematics of the elbow arm, on one of its four branches.

@@ -3,15 +3,15 @@
 
 use super::Summary;
 use super::paper::{Cell, PaperRow, markdown_table};
-use crate::experiment::Setup;
+use crate::experiment::{NominalModel, Setup};
 use std::fmt::Write as _;
 
 /// The paper's values of the observer bounds (DESIGN §3): c̄₀, λ₁, λ₂ and k₀.
 pub const PAPER_BOUNDS: (f64, f64, f64, f64) = (1.96239, 0.0473947, 59.0 / 32.0, 103.5);
 
 /// The whole report; `table` and `summaries` are in the order of `rows`.
-pub fn paper_report(
-    setup: &Setup,
+pub fn paper_report<M: NominalModel<N>, const N: usize>(
+    setup: &Setup<M, N>,
     table: &[(PaperRow, Vec<Cell>)],
     summaries: &[Summary],
     rows: &[PaperRow],

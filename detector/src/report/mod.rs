@@ -34,12 +34,12 @@ pub enum ReportError {
 
 /// Writes a run's outputs into `dir` of `out` (`""` for the folder itself): `timeseries.csv`, `summary.json`, `velocity_error.svg`
 /// (Fig. 3 for this run), `detection.svg` (Figs. 4/5/8), `force.svg` (the estimated
-/// end-effector force against the applied one) and, when the run has momentum thresholds,
+/// contact force against the applied one) and, when the run has momentum thresholds,
 /// `momentum.svg` (r against ±ρᵢ). Returns the summary.
-pub fn write_run(
+pub fn write_run<const N: usize>(
     out: &mut OutputDir,
     dir: &Path,
-    outcome: &RunOutcome<3>,
+    outcome: &RunOutcome<N>,
 ) -> Result<Summary, ReportError> {
     let summary = Summary::of(outcome, STARTUP_END);
     let title = format!("{}, {}", outcome.scenario, outcome.estimator);
@@ -68,10 +68,10 @@ pub fn write_run(
 /// Writes `detection.svg` (Figs. 4/5/8), `force.svg` (the estimated end-effector force against
 /// the applied one, also bias-compensated when the run compensates) and, when the run has
 /// momentum thresholds, `momentum.svg` (r against ±ρᵢ), each titled `title`.
-pub fn write_detection_figures(
+pub fn write_detection_figures<const N: usize>(
     out: &mut OutputDir,
     dir: &Path,
-    outcome: &RunOutcome<3>,
+    outcome: &RunOutcome<N>,
     title: &str,
 ) -> Result<(), ReportError> {
     let detection = plot::detection_svg(

@@ -35,6 +35,16 @@ const AXIS_COLORS: [RGBColor; 3] = [
     RGBColor(255, 127, 14),
     RGBColor(44, 160, 44),
 ];
+/// One colour per joint, up to 7 (the axes' three first, so a 3-joint figure keeps its colours).
+const JOINT_COLORS: [RGBColor; 7] = [
+    AXIS_COLORS[0],
+    AXIS_COLORS[1],
+    AXIS_COLORS[2],
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+];
 const CORRECT: RGBColor = RGBColor(0, 170, 0);
 
 /// One curve of a panel.
@@ -289,7 +299,7 @@ pub fn velocity_error_svg<const N: usize>(
             let curves = (0..N)
                 .map(|i| Curve {
                     label: format!("ε{}", i + 1),
-                    color: AXIS_COLORS[i % AXIS_COLORS.len()],
+                    color: JOINT_COLORS[i % JOINT_COLORS.len()],
                     points: thin(rows.iter().map(|row| (row.t, error(row, i))), &t_range),
                 })
                 .collect();
@@ -359,7 +369,7 @@ pub fn detection_svg<const N: usize>(
             clipped: None,
         },
         Panel {
-            title: "external force at the end effector".into(),
+            title: "external force (the forces summed, each at its point)".into(),
             y_label: "f_ext [N]".into(),
             y_range: span(values(&force).into_iter().chain([0.0])),
             curves: force,
@@ -441,7 +451,7 @@ pub fn momentum_residual_svg<const N: usize>(
                 y_label: format!("r{} [N·m]", i + 1),
                 curves: vec![Curve {
                     label: format!("r{}", i + 1),
-                    color: AXIS_COLORS[i % AXIS_COLORS.len()],
+                    color: JOINT_COLORS[i % JOINT_COLORS.len()],
                     points: thin(rows.iter().map(|r| (r.t, r.r[i])), &t_range),
                 }],
                 horizontal: vec![rho, -rho],
@@ -461,7 +471,8 @@ pub fn momentum_residual_svg<const N: usize>(
     render("momentum", &panels, &t_range, phases)
 }
 
-/// The estimated end-effector force f̂ = (Jᵀ)⁺ r against the applied f_ext \[N\], one panel per
+/// The estimated contact force f̂ = (Jᵀ)⁺ r (at the point of the force acting at each sample)
+/// against the applied f_ext \[N\], one panel per
 /// base axis, with the bias-compensated f̂ too when `compensated` is given. The y ranges are
 /// set by the values after the start-up (t ≥ `settle` \[s\]); the start-up peak of f̂, larger,
 /// is clipped and noted in the title.
@@ -501,7 +512,7 @@ pub fn force_estimate_svg<const N: usize>(
             Panel {
                 title: if i == 0 {
                     format!(
-                        "{title}: end-effector force, estimated f̂ = (Jᵀ)⁺r and applied, {axis} axis"
+                        "{title}: contact force, estimated f̂ = (Jᵀ)⁺r at the acting force's point and applied, {axis} axis"
                     )
                 } else {
                     format!("{axis} axis")

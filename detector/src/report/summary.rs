@@ -3,6 +3,7 @@
 //! beyond the paper the detector used, its momentum thresholds, and for each push the error of
 //! its force estimate, for each event the joints it loads and the force that explains it.
 
+use crate::bounds::BoundsMethod;
 use crate::calibration::MomentumCalibration;
 use crate::detection::{Event, Push};
 use crate::experiment::RunOutcome;
@@ -41,11 +42,27 @@ pub struct ErrorStats {
     pub max: f64,
 }
 
+/// The observer bounds of a run (eqs. 3, 5) and how they were found.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BoundsSummary {
+    /// Grid or random samples, with their count and the safety margin applied.
+    #[serde(flatten)]
+    pub method: BoundsMethod,
+    /// λ₁ \[kg·m²\], margin applied.
+    pub lambda1: f64,
+    /// λ₂ \[kg·m²\], margin applied.
+    pub lambda2: f64,
+    /// c̄₀ \[kg·m²\], margin applied.
+    pub c0_bar: f64,
+}
+
 /// The contents of `summary.json`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
     /// Scenario name.
     pub scenario: String,
+    /// The robot's name.
+    pub robot: String,
     /// Velocity estimator.
     pub estimator: String,
     /// Detector (`energy`: |σ| ≥ ρ, eq. 25; `momentum`: |rᵢ| ≥ ρᵢ; `combined`: either).
@@ -72,6 +89,8 @@ pub struct Summary {
     pub k_sigma: f64,
     /// Observer gain k₀ \[1/s\] (reported for every estimator; only the observer uses it).
     pub k0: f64,
+    /// The observer bounds k₀ of eq. 23 comes from (unless the scenario gives `observer.k0`).
+    pub bounds: BoundsSummary,
     /// The joint encoders: resolution \[counts/rev\] (`null`: exact), noise \[rad\] and its seed.
     pub sensor: SensorSection,
     /// Duration \[s\].
@@ -143,6 +162,7 @@ impl Summary {
         let whole = velocity_error(outcome, f64::NEG_INFINITY);
         Summary {
             scenario: outcome.scenario.clone(),
+            robot: outcome.robot.clone(),
             estimator: outcome.estimator.to_string(),
             detector: outcome.detector.to_string(),
             model: outcome.model.clone(),
@@ -155,6 +175,12 @@ impl Summary {
             mass_scale: outcome.mass_scale,
             k_sigma: outcome.k_sigma,
             k0: outcome.k0,
+            bounds: BoundsSummary {
+                method: outcome.bounds_method,
+                lambda1: outcome.bounds.lambda1.value,
+                lambda2: outcome.bounds.lambda2.value,
+                c0_bar: outcome.bounds.c0_bar.value,
+            },
             sensor: outcome.sensor,
             duration: outcome.rows.last().map_or(0.0, |r| r.t),
             pushes: (outcome.detections.pushes.iter())

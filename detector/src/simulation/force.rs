@@ -1,5 +1,6 @@
-//! External forces at the end effector (paper §5.1: F_ext = (f_extᵀ, 0ᵀ)ᵀ, no moment), as
-//! scenario data: constant pulses and ramps, each acting on a half-open interval [start, end).
+//! External forces (paper §5.1: F_ext = (f_extᵀ, 0ᵀ)ᵀ, no moment) as scenario data: constant
+//! pulses and ramps, each acting on a half-open interval [start, end) at a point of a link
+//! (the end effector unless it names another).
 
 use dynamics::description::fixed_array;
 use dynamics::description::validate::short;
@@ -15,7 +16,7 @@ pub enum ForceShape {
     Ramp,
 }
 
-/// One force applied at the end effector, in the base frame.
+/// One force, in the base frame, at a point of a link.
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct AppliedForce {
@@ -41,6 +42,17 @@ pub struct AppliedForce {
         deserialize_with = "fixed_array::deserialize_optional"
     )]
     pub rate: Option<[f64; 3]>,
+    /// The frame of the robot description the force acts on (a link's name: `link3`,
+    /// `panda7_link5`); absent, the last link's (the end effector of the elbow arm).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub link: Option<String>,
+    /// The point of application in that frame \[m\]; absent, its origin.
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "fixed_array::deserialize_optional"
+    )]
+    pub point: Option<[f64; 3]>,
 }
 
 /// Which one-sided limit to take at a time where a force switches on or off.
@@ -118,8 +130,11 @@ impl AppliedForce {
                 });
             }
         };
-        match vector.iter().find(|v| !v.is_finite()) {
-            Some(&bad) => Err(value(key, bad, "every entry must be finite")),
+        if let Some(&bad) = vector.iter().find(|v| !v.is_finite()) {
+            return Err(value(key, bad, "every entry must be finite"));
+        }
+        match self.point.iter().flatten().find(|v| !v.is_finite()) {
+            Some(&bad) => Err(value("point", bad, "every entry must be finite")),
             None => Ok(()),
         }
     }
@@ -215,6 +230,8 @@ mod tests {
             end,
             force: Some(force),
             rate: None,
+            link: None,
+            point: None,
         }
     }
 
@@ -236,6 +253,8 @@ mod tests {
             end: 7.5,
             force: None,
             rate: Some([8.8, -8.0, 0.0]),
+            link: None,
+            point: None,
         };
         let schedule = ForceSchedule::new(vec![ramp, pulse(7.0, 8.0, [1.0, 1.0, 1.0])]).unwrap();
         let f = schedule.at(7.25, Side::After);

@@ -11,7 +11,7 @@ pub mod contact;
 pub mod force;
 pub mod plant;
 
-pub use contact::ContactPoint;
+pub use contact::{ArmPoint, ChainPoint, ContactModel, ContactPoint, Contacts};
 pub use force::{AppliedForce, ForceError, ForceSchedule, ForceShape, Side};
 pub use plant::{Plant, State};
 
@@ -80,9 +80,9 @@ pub struct Row<const N: usize> {
     pub q_d: [f64; N],
     /// Commanded torque \[N·m\], held until the next sample.
     pub tau_m: [f64; N],
-    /// External joint torque Jᵀ f_ext \[N·m\].
+    /// External joint torque τ_ext = Σ Jₖᵀ fₖ \[N·m\].
     pub tau_ext: [f64; N],
-    /// External force at the end effector \[N\], base frame.
+    /// The external forces summed \[N\], base frame (each acts at its own point).
     pub f_ext: [f64; 3],
     /// End-effector position \[m\], base frame.
     pub p_ee: [f64; 3],
@@ -142,7 +142,7 @@ pub fn simulate<P, K, M, E, R, Error, const N: usize>(
 ) -> Result<Vec<Row<N>>, SimulationError>
 where
     P: DynamicsModel<N>,
-    K: ContactPoint<N>,
+    K: ContactModel<N>,
     M: DynamicsModel<N>,
     E: VelocityEstimator<N>,
     R: FnMut(f64) -> Result<Reference<N>, Error>,
@@ -166,7 +166,7 @@ pub fn simulate_with_sensor<P, K, M, E, R, Error, const N: usize>(
 ) -> Result<Vec<Row<N>>, SimulationError>
 where
     P: DynamicsModel<N>,
-    K: ContactPoint<N>,
+    K: ContactModel<N>,
     M: DynamicsModel<N>,
     E: VelocityEstimator<N>,
     R: FnMut(f64) -> Result<Reference<N>, Error>,
@@ -231,7 +231,9 @@ where
             )));
         }
         let f_ext = forces.at(t, Side::After);
-        let tau_ext = plant.contact().joint_torque(&state.q, &f_ext);
+        let tau_ext = plant
+            .contact()
+            .external_torque(&state.q, forces, t, Side::After);
         rows.push(Row {
             t,
             q: state.q,
@@ -241,7 +243,7 @@ where
             tau_m: output.tau_m,
             tau_ext,
             f_ext,
-            p_ee: plant.contact().position(&state.q),
+            p_ee: plant.contact().tip_position(&state.q),
             sigma: output.sigma,
             p_ext: dot(&state.qd, &tau_ext),
             r: output.r,

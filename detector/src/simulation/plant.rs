@@ -1,10 +1,11 @@
 //! The ground-truth robot: the *true* dynamics model (which may differ from the controller's
 //! nominal one, e.g. +5 % link masses) driven by the held commanded torque and the external
-//! force at the contact point, τ_ext = Jᵀ(q) f_ext (paper eq. 6 with no moment), integrated
-//! by RK4 with forward dynamics q̈ = M⁻¹(τ_m + τ_ext − C q̇ − g) through a Cholesky solve.
+//! forces at their contact points, τ_ext = Σ Jₖᵀ(q) fₖ (paper eq. 6 with no moment),
+//! integrated by RK4 with forward dynamics q̈ = M⁻¹(τ_m + τ_ext − C q̇ − g) through a Cholesky
+//! solve.
 #![allow(non_snake_case)]
 
-use super::contact::ContactPoint;
+use super::contact::ContactModel;
 use super::force::{ForceSchedule, Side};
 use detector_core::linalg::{NotPositiveDefinite, cholesky_solve, mat_vec};
 use dynamics::DynamicsModel;
@@ -18,7 +19,7 @@ pub struct State<const N: usize> {
     pub qd: [f64; N],
 }
 
-/// The true robot: its model, where forces act, and its state.
+/// The true robot: its model, where the forces act, and its state.
 #[derive(Debug, Clone)]
 pub struct Plant<P, K, const N: usize> {
     model: P,
@@ -26,8 +27,8 @@ pub struct Plant<P, K, const N: usize> {
     state: State<N>,
 }
 
-impl<P: DynamicsModel<N>, K: ContactPoint<N>, const N: usize> Plant<P, K, N> {
-    /// A plant at `initial` with the true `model` and forces acting at `contact`.
+impl<P: DynamicsModel<N>, K: ContactModel<N>, const N: usize> Plant<P, K, N> {
+    /// A plant at `initial` with the true `model` and the forces acting as `contact` says.
     pub fn new(model: P, contact: K, initial: State<N>) -> Self {
         Plant {
             model,
@@ -41,7 +42,7 @@ impl<P: DynamicsModel<N>, K: ContactPoint<N>, const N: usize> Plant<P, K, N> {
         &self.state
     }
 
-    /// The contact point's kinematics.
+    /// Where the forces act.
     pub fn contact(&self) -> &K {
         &self.contact
     }
@@ -49,17 +50,19 @@ impl<P: DynamicsModel<N>, K: ContactPoint<N>, const N: usize> Plant<P, K, N> {
     /// The external joint torque τ_ext = Jᵀ f_ext \[N·m\] at the current state and `t` \[s\].
     pub fn external_torque(&self, forces: &ForceSchedule, t: f64, side: Side) -> [f64; N] {
         self.contact
-            .joint_torque(&self.state.q, &forces.at(t, side))
+            .external_torque(&self.state.q, forces, t, side)
     }
 
-    /// q̈ \[rad/s²\] = M⁻¹(τ_m + Jᵀ f − C q̇ − g) at `state` with the force `f` \[N\].
+    /// q̈ \[rad/s²\] = M⁻¹(τ_m + τ_ext − C q̇ − g) at `state` with the forces of `forces` at
+    /// `t` \[s\] (one-sided limit `side`).
     fn acceleration(
         &self,
         state: &State<N>,
         tau_m: &[f64; N],
-        f: &[f64; 3],
+        forces: &ForceSchedule,
+        (t, side): (f64, Side),
     ) -> Result<[f64; N], NotPositiveDefinite> {
-        let tau_ext = self.contact.joint_torque(&state.q, f);
+        let tau_ext = self.contact.external_torque(&state.q, forces, t, side);
         // One fused evaluation (the kinetic energy it also returns is not needed here).
         let terms = self.model.mcgt(&state.q, &state.qd);
         let coriolis = mat_vec(&terms.c, &state.qd);
@@ -80,23 +83,23 @@ impl<P: DynamicsModel<N>, K: ContactPoint<N>, const N: usize> Plant<P, K, N> {
         h: f64,
     ) -> Result<(), NotPositiveDefinite> {
         let s0 = self.state;
-        let f_start = forces.at(t0, Side::After);
-        let f_middle = forces.at(t0 + 0.5 * h, Side::After);
-        let f_end = forces.at(t0 + h, Side::Before);
+        let f_start = (t0, Side::After);
+        let f_middle = (t0 + 0.5 * h, Side::After);
+        let f_end = (t0 + h, Side::Before);
         let shifted = |by: f64, k: &State<N>| State {
             q: std::array::from_fn(|i| s0.q[i] + by * k.q[i]),
             qd: std::array::from_fn(|i| s0.qd[i] + by * k.qd[i]),
         };
-        let derivative = |s: &State<N>, f: &[f64; 3]| -> Result<State<N>, NotPositiveDefinite> {
+        let derivative = |s: &State<N>, at: (f64, Side)| -> Result<State<N>, NotPositiveDefinite> {
             Ok(State {
                 q: s.qd,
-                qd: self.acceleration(s, tau_m, f)?,
+                qd: self.acceleration(s, tau_m, forces, at)?,
             })
         };
-        let k1 = derivative(&s0, &f_start)?;
-        let k2 = derivative(&shifted(0.5 * h, &k1), &f_middle)?;
-        let k3 = derivative(&shifted(0.5 * h, &k2), &f_middle)?;
-        let k4 = derivative(&shifted(h, &k3), &f_end)?;
+        let k1 = derivative(&s0, f_start)?;
+        let k2 = derivative(&shifted(0.5 * h, &k1), f_middle)?;
+        let k3 = derivative(&shifted(0.5 * h, &k2), f_middle)?;
+        let k4 = derivative(&shifted(h, &k3), f_end)?;
         let combine = |a: [f64; N], b: [f64; N], c: [f64; N], d: [f64; N], x: [f64; N]| {
             std::array::from_fn(|i| x[i] + h / 6.0 * (a[i] + 2.0 * b[i] + 2.0 * c[i] + d[i]))
         };

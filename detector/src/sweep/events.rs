@@ -33,11 +33,11 @@ pub(super) struct RunErrors {
     clippy::too_many_arguments,
     reason = "one call site, every argument distinct"
 )]
-pub(super) fn metrics_at_thresholds(
-    rows: &[Row<3>],
+pub(super) fn metrics_at_thresholds<const N: usize>(
+    rows: &[Row<N>],
     armed: &[bool],
     kind: DetectorKind,
-    momentum: Option<&MomentumThresholds<3>>,
+    momentum: Option<&MomentumThresholds<N>>,
     thresholds: &[f64],
     forces: &[AppliedForce],
     grace: f64,
@@ -98,8 +98,8 @@ fn explains(force: &AppliedForce, grace: f64, t: f64) -> bool {
 }
 
 /// The events of the samples switched on so far.
-struct Events<'a> {
-    rows: &'a [Row<3>],
+struct Events<'a, const N: usize> {
+    rows: &'a [Row<N>],
     explained: &'a [bool],
     on: Vec<bool>,
     /// The first sample of every event.
@@ -109,8 +109,8 @@ struct Events<'a> {
     incorrect_late: usize,
 }
 
-impl<'a> Events<'a> {
-    fn new(rows: &'a [Row<3>], explained: &'a [bool]) -> Self {
+impl<'a, const N: usize> Events<'a, N> {
+    fn new(rows: &'a [Row<N>], explained: &'a [bool]) -> Self {
         Events {
             rows,
             explained,

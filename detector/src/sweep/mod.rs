@@ -18,7 +18,7 @@ pub mod values;
 
 use crate::choice::{DetectorKind, EstimatorKind};
 use crate::detection::Detections;
-use crate::experiment::{ExperimentError, RunOutcome, Setup};
+use crate::experiment::{ExperimentError, NominalModel, RunOutcome, Setup};
 use crate::report::summary::{ErrorStats, velocity_error};
 use crate::scenario::{STARTUP_END, Scenario, ScenarioError};
 use crate::simulation::ForceSchedule;
@@ -224,7 +224,7 @@ impl Metrics {
     }
 
     /// The metrics of a single run, as [`detector run`](crate::experiment::run) reports it.
-    pub fn of_run(outcome: &RunOutcome<3>) -> Metrics {
+    pub fn of_run<const N: usize>(outcome: &RunOutcome<N>) -> Metrics {
         Metrics::of(
             &outcome.detections,
             velocity_error(outcome, f64::NEG_INFINITY),
@@ -235,7 +235,7 @@ impl Metrics {
 }
 
 /// The mean of the pushes' force errors (without bias compensation), `None` if none has one.
-fn mean_force_error(outcome: &RunOutcome<3>) -> Option<f64> {
+fn mean_force_error<const N: usize>(outcome: &RunOutcome<N>) -> Option<f64> {
     let errors: Vec<f64> = outcome
         .identification
         .pushes
@@ -304,8 +304,8 @@ pub struct Sweep<'a> {
 
 impl<'a> Sweep<'a> {
     /// The sweep of `grid` on `base` with `setup`'s model, within `limits`.
-    pub fn new(
-        setup: &Setup,
+    pub fn new<M: NominalModel<N>, const N: usize>(
+        setup: &Setup<M, N>,
         base: &Scenario,
         grid: &'a Grid,
         limits: &Limits,
@@ -398,7 +398,11 @@ impl<'a> Sweep<'a> {
 
     /// An estimate of the sweep's wall time on `threads` threads, from a probe: the first
     /// condition simulated for about 256 samples. `None` if the probe does not run.
-    pub fn estimate(&self, setup: &Setup, threads: usize) -> Option<Duration> {
+    pub fn estimate<M: NominalModel<N>, const N: usize>(
+        &self,
+        setup: &Setup<M, N>,
+        threads: usize,
+    ) -> Option<Duration> {
         let (condition, scenario) = self.conditions.first()?;
         let mut probe = scenario.clone();
         probe.duration = probe.duration.min(255.0 / probe.sample_rate_hz);
@@ -412,9 +416,9 @@ impl<'a> Sweep<'a> {
     /// Runs every point, the conditions in parallel (rayon's pool), and calls `progress(n)`
     /// each time `n` more grid points are done. The outcomes come in grid order:
     /// [`Grid::conditions`], then detectors, thresholds innermost.
-    pub fn run(
+    pub fn run<M: NominalModel<N>, const N: usize>(
         &self,
-        setup: &Setup,
+        setup: &Setup<M, N>,
         progress: &(dyn Fn(u64) + Sync),
     ) -> Result<Vec<PointOutcome>, SweepError> {
         let per_condition = self
@@ -431,9 +435,9 @@ impl<'a> Sweep<'a> {
 
     /// One simulation of `condition` (its `scenario`), its events found for every detector
     /// and threshold of the grid.
-    fn run_condition(
+    fn run_condition<M: NominalModel<N>, const N: usize>(
         &self,
-        setup: &Setup,
+        setup: &Setup<M, N>,
         condition: Condition,
         scenario: &Scenario,
     ) -> Result<Vec<PointOutcome>, SweepError> {

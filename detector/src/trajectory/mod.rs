@@ -1,9 +1,15 @@
-//! Desired end-effector motion: a Cartesian path of rest, line and arc segments with position
-//! \[m\], velocity \[m/s\] and acceleration \[m/s²\] in the base frame (paper §5.1, "Trajectory
-//! generator"), and its mapping to the joint space on a fixed inverse-kinematics branch.
+//! Desired motion: a Cartesian path of rest, line and arc segments with position \[m\],
+//! velocity \[m/s\] and acceleration \[m/s²\] in the base frame (paper §5.1, "Trajectory
+//! generator") and its mapping to the joint space on a fixed inverse-kinematics branch of the
+//! elbow arm; joint-space paths of rest, quintic and via-point segments for any arm; and the
+//! scenario's `[trajectory]`, either of the two.
 
+mod desired;
 mod joint;
+mod joint_space;
 mod paper;
+mod plan;
+mod quintic;
 mod segment;
 
 use detector_core::parameter::Shorts;
@@ -13,8 +19,12 @@ use serde::Deserialize;
 
 use crate::kinematics::KinematicsError;
 
+pub use desired::DesiredMotion;
 pub use joint::{DEFAULT_MIN_INVERSE_CONDITION, JointReference, JointSample};
+pub use joint_space::{JointMove, JointPath, JointSegment};
 pub use paper::paper_path;
+pub use plan::Trajectory;
+pub use quintic::{Knot, Quintic, spline_knots};
 pub use segment::{Motion, Segment};
 
 /// Why a path or its joint-space mapping was rejected.
@@ -31,7 +41,7 @@ pub enum TrajectoryError {
     Segment {
         /// The segment, numbered from 1 in file order.
         index: usize,
-        /// `rest`, `line` or `arc`.
+        /// `rest`, `line`, `arc`, `joint` or `via`.
         kind: &'static str,
         /// The offending key.
         key: &'static str,
@@ -43,6 +53,14 @@ pub enum TrajectoryError {
     SampleStep {
         /// The step given \[s\].
         step: f64,
+    },
+    /// A path of one number of joints sampled for an arm of another.
+    #[error("a path of {path} joints cannot drive an arm of {arm} joints")]
+    Dimension {
+        /// The path's joints.
+        path: usize,
+        /// The arm's joints.
+        arm: usize,
     },
     /// The desired position at `time` cannot be mapped to the joint space.
     #[error("desired motion at t = {time} s, p_d = {} m: {source}", Shorts::of(p))]

@@ -125,7 +125,7 @@ enum RawAngle {
     Text(String),
 }
 
-fn angle_radians<'de, D: serde::Deserializer<'de>>(deserializer: D) -> Result<f64, D::Error> {
+pub(super) fn angle_radians<'de, D: serde::Deserializer<'de>>(deserializer: D) -> Result<f64, D::Error> {
     match RawAngle::deserialize(deserializer)? {
         RawAngle::Number(x) => Ok(x),
         RawAngle::Text(text) => Angle::parse(&text)

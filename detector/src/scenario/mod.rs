@@ -1,29 +1,39 @@
-//! Scenarios as data: gains, threshold, observer bounds, sample rate, encoders,
-//! plant mass scale, duration, initial state, the desired path with its phase labels and the applied
-//! forces, read from TOML. The paper's three variants are built into the binary
-//! ([`BUILTIN`]); any other file works the same way.
+//! Scenarios as data: the robot, gains, threshold, observer bounds, sample rate, encoders,
+//! plant mass scale, duration, initial state, the desired path with its phase labels and the
+//! applied forces with their contact points, read from TOML. The paper's three variants and the
+//! pick-and-place tasks of the 6- and 7-joint arms are built into the binary ([`BUILTIN`]); any
+//! other file works the same way.
 //!
 //! Every key is required unless documented as optional, unknown keys are errors, and values
-//! are checked: an error names the scenario and the key.
+//! are checked against the robot (one value per joint, frames it has): an error names the
+//! scenario and the key.
 
-use crate::calibration::MomentumCalibration;
-use crate::choice::DetectorKind;
-use crate::detection::Phase;
-use crate::kinematics::{Branch, Elbow, Shoulder};
+mod joint_values;
+mod sections;
+
+pub use joint_values::JointValues;
+pub use sections::{
+    ControllerSection, DEFAULT_MOMENTUM_FLOOR, DEFAULT_MOMENTUM_MARGIN, DetectionSection,
+    IdentificationSection, InitialSection, ObserverSection, PlantSection, ResidualSection,
+};
+
+use crate::bounds::MAX_SAMPLES;
+use crate::robot::{DEFAULT_ROBOT, Robot};
 use crate::sensor::SensorSection;
+use crate::detection::Phase;
 use crate::simulation::{AppliedForce, ForceSchedule, Timing};
-use crate::trajectory::Path;
-use dynamics::description::fixed_array;
+use crate::trajectory::{JointPath, Trajectory};
 use dynamics::description::toml_error::one_line;
 use dynamics::description::validate::short;
 use serde::Deserialize;
 use std::io::Read as _;
+use std::path::Path;
 
 /// The built-in scenarios, by name, as TOML text.
 pub const BUILTIN: &[(&str, &str)] = &[
-    ("ideal", include_str!("../scenarios/ideal.toml")),
-    ("uncertain", include_str!("../scenarios/uncertain.toml")),
-    ("compliant", include_str!("../scenarios/compliant.toml")),
+    ("ideal", include_str!("../../scenarios/ideal.toml")),
+    ("uncertain", include_str!("../../scenarios/uncertain.toml")),
+    ("compliant", include_str!("../../scenarios/compliant.toml")),
 ];
 
 /// The start-up stretch of a run \[s\] (x̂₂(0) = 0 against q̇(0) ≠ 0): the observer converges
@@ -52,20 +62,6 @@ fn default_sample_rate_hz() -> f64 {
 
 fn default_plant_substeps() -> u32 {
     DEFAULT_PLANT_SUBSTEPS
-}
-
-/// Calibrated momentum thresholds are this factor over the largest force-free |rᵢ|.
-pub const DEFAULT_MOMENTUM_MARGIN: f64 = 2.0;
-/// The smallest calibrated momentum threshold \[N·m\]: below it r at 1 kHz is numerical
-/// residue (its discretization error), not a property of the task.
-pub const DEFAULT_MOMENTUM_FLOOR: f64 = 0.1;
-
-fn default_momentum_margin() -> f64 {
-    DEFAULT_MOMENTUM_MARGIN
-}
-
-fn default_momentum_floor() -> f64 {
-    DEFAULT_MOMENTUM_FLOOR
 }
 
 /// A scenario that could not be read or is not valid.
@@ -115,159 +111,22 @@ pub enum ScenarioError {
     },
 }
 
-/// `[plant]`: the true robot.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PlantSection {
-    /// True link masses and inertia tensors ÷ the nominal ones (1.05 is the paper's +5 %).
-    pub mass_scale: f64,
-}
-
-/// `[controller]`: eq. 24.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ControllerSection {
-    /// Diagonal of K_p \[1/s²\].
-    #[serde(deserialize_with = "fixed_array::deserialize")]
-    pub kp: [f64; 3],
-    /// Diagonal of K_d \[1/s\].
-    #[serde(deserialize_with = "fixed_array::deserialize")]
-    pub kd: [f64; 3],
-}
-
-/// `[residual]`: eqs. 11 and 15.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ResidualSection {
-    /// Energy residual gain k_σ \[1/s\].
-    pub k_sigma: f64,
-    /// Diagonal of the momentum residual gain K_r \[1/s\].
-    #[serde(deserialize_with = "fixed_array::deserialize")]
-    pub k_r: [f64; 3],
-}
-
-/// `[observer]`: eqs. 19–23.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ObserverSection {
-    /// Bound on the joint speed v_max \[rad/s\] (eq. 20).
-    pub v_max: f64,
-    /// Bound η \[rad/s\] on the estimation error (eq. 22).
-    pub eta: f64,
-    /// Optional: k₀ \[1/s\] instead of eq. 23's c̄₀(v_max + η)/(2λ₁).
-    #[serde(default)]
-    pub k0: Option<f64>,
-}
-
-/// `[detection]`: eq. 25 and the detectors beyond it ([`detector_core::collision`]).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct DetectionSection {
-    /// Threshold ρ \[W\] of the energy residual.
-    pub threshold: f64,
-    /// Optional: the detector, `energy` (default, eq. 25), `momentum` or `combined`.
-    #[serde(default)]
-    pub detector: DetectorKind,
-    /// Optional: thresholds ρᵢ \[N·m\] of the momentum residual, joint by joint. When absent
-    /// they are calibrated on a force-free run of the scenario ([`DetectionSection::calibration`]).
-    #[serde(default, deserialize_with = "fixed_array::deserialize_optional")]
-    pub momentum_thresholds: Option<[f64; 3]>,
-    /// Optional: calibrated ρᵢ = margin × the largest force-free |rᵢ|, default
-    /// [`DEFAULT_MOMENTUM_MARGIN`].
-    #[serde(default = "default_momentum_margin")]
-    pub momentum_margin: f64,
-    /// Optional: the smallest calibrated ρᵢ \[N·m\], default [`DEFAULT_MOMENTUM_FLOOR`].
-    #[serde(default = "default_momentum_floor")]
-    pub momentum_floor: f64,
-    /// Optional: the detector stays silent for this long after t = 0 \[s\], default 0 (the
-    /// paper: armed from the start, so the start-up transient is reported).
-    #[serde(default)]
-    pub arming_delay: f64,
-}
-
-impl DetectionSection {
-    /// How missing momentum thresholds are calibrated: the margin and floor of this section,
-    /// searched from the later of the start-up's end ([`STARTUP_END`]) and the arming delay.
-    pub fn calibration(&self) -> MomentumCalibration {
-        MomentumCalibration {
-            margin: self.momentum_margin,
-            floor: self.momentum_floor,
-            from: STARTUP_END.max(self.arming_delay),
-        }
-    }
-}
-
-/// `[identification]`: isolation and identification of the contact force
-/// ([`crate::identification`]).
-#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct IdentificationSection {
-    /// Optional: subtract from r its value 5/K_r before each new contact's first event (its
-    /// bias from a model error) before isolating the joints and estimating the force; default
-    /// false.
-    #[serde(default)]
-    pub bias_compensation: bool,
-}
-
-/// `[initial]`: the state at t = 0.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct InitialSection {
-    /// End-effector position \[m\], base frame; q(0) is its inverse kinematics on `branch`.
-    #[serde(deserialize_with = "fixed_array::deserialize")]
-    pub position: [f64; 3],
-    /// Inverse-kinematics branch of q(0) and of the whole desired path.
-    #[serde(with = "BranchSection")]
-    pub branch: Branch,
-    /// Joint velocity q̇(0) \[rad/s\]. Every estimator starts from q̇̂(0) = 0.
-    #[serde(deserialize_with = "fixed_array::deserialize")]
-    pub velocity: [f64; 3],
-}
-
-/// `initial.branch = { shoulder = "front", elbow = "up" }`: how a scenario file writes a
-/// [`Branch`].
-#[derive(Deserialize)]
-#[serde(remote = "Branch", rename = "Branch", deny_unknown_fields)]
-struct BranchSection {
-    #[serde(with = "ShoulderName")]
-    shoulder: Shoulder,
-    #[serde(with = "ElbowName")]
-    elbow: Elbow,
-}
-
-/// `front` or `back`.
-#[derive(Deserialize)]
-#[serde(remote = "Shoulder", rename = "Shoulder", rename_all = "lowercase")]
-enum ShoulderName {
-    Front,
-    Back,
-}
-
-/// `up` or `down`.
-#[derive(Deserialize)]
-#[serde(remote = "Elbow", rename = "Elbow", rename_all = "lowercase")]
-enum ElbowName {
-    Up,
-    Down,
-}
-
-/// One scenario file.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// One scenario: the file's keys, its robot resolved, and what errors call it.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
     /// Name, used in reports.
     pub name: String,
     /// Optional: one line for reports.
-    #[serde(default)]
     pub description: String,
+    /// Optional (`robot`, default [`DEFAULT_ROBOT`], the Table 1 arm): the arm, a built-in
+    /// robot by name or a description file by path (relative to the scenario's folder).
+    pub robot: Robot,
     /// Duration \[s\].
     pub duration: f64,
     /// Optional: sample rate of the controller, observer and residuals \[Hz\], default
     /// [`DEFAULT_SAMPLE_RATE_HZ`].
-    #[serde(default = "default_sample_rate_hz")]
     pub sample_rate_hz: f64,
     /// Optional: RK4 steps of the plant per sample interval, default [`DEFAULT_PLANT_SUBSTEPS`].
-    #[serde(default = "default_plant_substeps")]
     pub plant_substeps: u32,
     /// The true robot.
     pub plant: PlantSection,
@@ -280,26 +139,53 @@ pub struct Scenario {
     /// Detection threshold and detector.
     pub detection: DetectionSection,
     /// Optional: isolation and identification.
-    #[serde(default)]
     pub identification: IdentificationSection,
     /// Initial state.
     pub initial: InitialSection,
-    /// Desired end-effector path with phase labels.
-    pub trajectory: Path,
-    /// Optional: forces at the end effector (`[[force]]` tables).
-    #[serde(default)]
+    /// Desired motion with phase labels: a Cartesian path of the end effector or a
+    /// joint-space path.
+    pub trajectory: Trajectory,
+    /// Optional: forces at points of the links (`[[force]]` tables).
     pub force: Vec<AppliedForce>,
     /// Optional: the joint encoders' resolution and noise (absent: exact readings).
-    #[serde(default)]
     pub sensor: SensorSection,
     /// Not a key: what errors call the scenario, the built-in name or the file's path as given.
-    #[serde(skip)]
     pub source: String,
+}
+
+/// A scenario file's keys, as TOML has them.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ScenarioFile {
+    name: String,
+    #[serde(default)]
+    description: String,
+    #[serde(default)]
+    robot: Option<String>,
+    duration: f64,
+    #[serde(default = "default_sample_rate_hz")]
+    sample_rate_hz: f64,
+    #[serde(default = "default_plant_substeps")]
+    plant_substeps: u32,
+    plant: PlantSection,
+    controller: ControllerSection,
+    residual: ResidualSection,
+    observer: ObserverSection,
+    detection: DetectionSection,
+    #[serde(default)]
+    identification: IdentificationSection,
+    initial: InitialSection,
+    trajectory: Trajectory,
+    #[serde(default)]
+    force: Vec<AppliedForce>,
+    #[serde(default)]
+    sensor: SensorSection,
 }
 
 impl Scenario {
     /// A built-in scenario by name, or else a scenario file at that path (refused unread
-    /// beyond [`MAX_FILE_BYTES`]).
+    /// beyond [`MAX_FILE_BYTES`]); a description path in its `robot` is relative to the file's
+    /// folder.
     pub fn load(name_or_path: &str) -> Result<Scenario, ScenarioError> {
         if let Some((name, text)) = BUILTIN.iter().find(|(name, _)| *name == name_or_path) {
             return Scenario::parse(text, name);
@@ -323,30 +209,104 @@ impl Scenario {
                 limit: MAX_FILE_BYTES,
             });
         }
-        Scenario::parse(&text, name_or_path)
+        Scenario::parse_in(&text, name_or_path, Path::new(name_or_path).parent())
     }
 
     /// Parses and validates TOML text; `source` names it in errors (and becomes
-    /// [`source`](Self::source)).
+    /// [`source`](Self::source)); a description path in its `robot` is relative to the working
+    /// directory.
     pub fn parse(text: &str, source: &str) -> Result<Scenario, ScenarioError> {
-        let mut scenario: Scenario =
-            toml::from_str(text).map_err(|error| ScenarioError::Parse {
-                scenario: source.to_owned(),
-                message: one_line(text, &error),
-            })?;
-        scenario.source = source.to_owned();
+        Scenario::parse_in(text, source, None)
+    }
+
+    /// [`parse`](Self::parse) with a description path in `robot` relative to `folder`.
+    pub fn parse_in(
+        text: &str,
+        source: &str,
+        folder: Option<&Path>,
+    ) -> Result<Scenario, ScenarioError> {
+        let file: ScenarioFile = toml::from_str(text).map_err(|error| ScenarioError::Parse {
+            scenario: source.to_owned(),
+            message: one_line(text, &error),
+        })?;
+        let spec = file.robot.as_deref().unwrap_or(DEFAULT_ROBOT);
+        let robot = Robot::resolve(spec, folder).map_err(|error| ScenarioError::Parse {
+            scenario: source.to_owned(),
+            message: error.to_string(),
+        })?;
+        let scenario = Scenario {
+            name: file.name,
+            description: file.description,
+            robot,
+            duration: file.duration,
+            sample_rate_hz: file.sample_rate_hz,
+            plant_substeps: file.plant_substeps,
+            plant: file.plant,
+            controller: file.controller,
+            residual: file.residual,
+            observer: file.observer,
+            detection: file.detection,
+            identification: file.identification,
+            initial: file.initial,
+            trajectory: file.trajectory,
+            force: file.force,
+            sensor: file.sensor,
+            source: source.to_owned(),
+        };
+        scenario.check_lengths(Some(text))?;
         scenario.validate()?;
         Ok(scenario)
     }
 
-    /// Checks every value's range, naming the scenario by its [`source`](Self::source).
+    /// The per-joint keys with their values.
+    fn joint_values(&self) -> Vec<(&'static str, &JointValues)> {
+        let mut keys = vec![
+            ("controller.kp", &self.controller.kp),
+            ("controller.kd", &self.controller.kd),
+            ("residual.k_r", &self.residual.k_r),
+        ];
+        let optional = [
+            ("detection.momentum_thresholds", &self.detection.momentum_thresholds),
+            ("initial.q", &self.initial.q),
+            ("initial.velocity", &self.initial.velocity),
+        ];
+        keys.extend(
+            optional
+                .into_iter()
+                .filter_map(|(key, values)| values.as_ref().map(|values| (key, values))),
+        );
+        keys
+    }
+
+    /// One value per joint in every per-joint key; with `text`, an error names the line.
+    fn check_lengths(&self, text: Option<&str>) -> Result<(), ScenarioError> {
+        let (joints, robot) = (self.robot.joints(), self.robot.name());
+        for (key, values) in self.joint_values() {
+            if let Some(message) = values.length_error(key, joints, robot, text) {
+                return Err(ScenarioError::Parse {
+                    scenario: self.source.clone(),
+                    message,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks every value's range, and the values that depend on the robot (one per joint,
+    /// frames it has, the elbow arm for Cartesian paths), naming the scenario by its
+    /// [`source`](Self::source).
     pub fn validate(&self) -> Result<(), ScenarioError> {
+        self.check_lengths(None)?;
         let source = &self.source;
         let invalid = |key: String, value: String, why: &str| ScenarioError::Invalid {
             scenario: source.to_owned(),
             key,
             value,
             why: why.to_owned(),
+        };
+        let keyed = |key: &str, why: String| ScenarioError::Parse {
+            scenario: source.to_owned(),
+            message: format!("`{key}`: {why}"),
         };
         let positive = |key: &str, value: f64| {
             if value.is_finite() && value > 0.0 {
@@ -359,7 +319,7 @@ impl Scenario {
                 ))
             }
         };
-        let each = |key: &str, values: &[f64; 3], non_negative: bool| {
+        let each = |key: &str, values: &[f64], non_negative: bool| {
             for (i, &value) in values.iter().enumerate() {
                 let ok = value.is_finite() && (!non_negative || value >= 0.0);
                 if !ok {
@@ -401,10 +361,10 @@ impl Scenario {
             ));
         }
         positive("plant.mass_scale", self.plant.mass_scale)?;
-        each("controller.kp", &self.controller.kp, true)?;
-        each("controller.kd", &self.controller.kd, true)?;
+        each("controller.kp", self.controller.kp.values(), true)?;
+        each("controller.kd", self.controller.kd.values(), true)?;
         positive("residual.k_sigma", self.residual.k_sigma)?;
-        for (i, &k) in self.residual.k_r.iter().enumerate() {
+        for (i, &k) in self.residual.k_r.values().iter().enumerate() {
             positive(&format!("residual.k_r[{i}]"), k)?;
         }
         positive("observer.v_max", self.observer.v_max)?;
@@ -412,9 +372,18 @@ impl Scenario {
         if let Some(k0) = self.observer.k0 {
             positive("observer.k0", k0)?;
         }
+        if let Some(samples) = self.observer.bound_samples
+            && !(1..=MAX_SAMPLES).contains(&samples)
+        {
+            return Err(invalid(
+                "observer.bound_samples".into(),
+                samples.to_string(),
+                &format!("must be 1 to {MAX_SAMPLES}"),
+            ));
+        }
         positive("detection.threshold", self.detection.threshold)?;
         if let Some(thresholds) = &self.detection.momentum_thresholds {
-            for (i, &rho) in thresholds.iter().enumerate() {
+            for (i, &rho) in thresholds.values().iter().enumerate() {
                 positive(&format!("detection.momentum_thresholds[{i}]"), rho)?;
             }
         }
@@ -428,10 +397,19 @@ impl Scenario {
                 "must be a finite number ≥ 0",
             ));
         }
-        each("initial.position", &self.initial.position, false)?;
-        each("initial.velocity", &self.initial.velocity, false)?;
-        for (_, _, segment) in self.trajectory.segments() {
-            if let Some(label) = &segment.phase {
+        self.validate_initial(&keyed)?;
+        if let Some(position) = &self.initial.position {
+            each("initial.position", position, false)?;
+        }
+        if let Some(q) = &self.initial.q {
+            each("initial.q", q.values(), false)?;
+        }
+        if let Some(velocity) = &self.initial.velocity {
+            each("initial.velocity", velocity.values(), false)?;
+        }
+        self.validate_trajectory(&keyed)?;
+        for (_, _, phase) in self.trajectory.segments() {
+            if let Some(label) = phase {
                 let printable = !label.is_empty()
                     && label
                         .chars()
@@ -456,8 +434,97 @@ impl Scenario {
                     &error.to_string(),
                 )
             })?;
+            let frame = force.link.as_deref().unwrap_or(self.robot.tip_frame());
+            match self.robot.frame(frame) {
+                None => {
+                    return Err(invalid(
+                        format!("force[{i}].link"),
+                        format!("{frame:?}"),
+                        &format!(
+                            "robot `{}` has no frame of this name; its frames: {}",
+                            self.robot.name(),
+                            self.robot.frames_listed()
+                        ),
+                    ));
+                }
+                Some((0, _)) => {
+                    return Err(invalid(
+                        format!("force[{i}].link"),
+                        format!("{frame:?}"),
+                        "is fixed to the base: a force there loads no joint",
+                    ));
+                }
+                Some(_) => {}
+            }
         }
         Ok(())
+    }
+
+    /// `initial.q`, or `initial.position` with `initial.branch` on the elbow arm.
+    fn validate_initial(
+        &self,
+        keyed: &dyn Fn(&str, String) -> ScenarioError,
+    ) -> Result<(), ScenarioError> {
+        let initial = &self.initial;
+        match (&initial.q, &initial.position, &initial.branch) {
+            (Some(_), Some(_), _) => Err(keyed(
+                "initial.q",
+                "give either `initial.q` or `initial.position` with `initial.branch`, not both"
+                    .into(),
+            )),
+            (Some(_), None, Some(_)) => Err(keyed(
+                "initial.branch",
+                "only with `initial.position` (`initial.q` is the configuration itself)".into(),
+            )),
+            (Some(_), None, None) => Ok(()),
+            (None, None, _) => Err(keyed(
+                "initial",
+                "missing q(0): give `initial.q` (one value per joint) or, for the elbow arm, `initial.position` and `initial.branch`".into(),
+            )),
+            (None, Some(_), _) if self.robot.elbow().is_none() => Err(keyed(
+                "initial.position",
+                format!(
+                    "an end-effector position needs the elbow arm's closed-form inverse kinematics, and robot `{}` is not the elbow arm: give `initial.q`",
+                    self.robot.name()
+                ),
+            )),
+            (None, Some(_), None) => Err(keyed(
+                "initial.branch",
+                "missing: `initial.position` needs the inverse-kinematics branch, e.g. `{ shoulder = \"front\", elbow = \"up\" }`".into(),
+            )),
+            (None, Some(_), Some(_)) => Ok(()),
+        }
+    }
+
+    /// A Cartesian path only on the elbow arm; a joint-space path's segments valid for the
+    /// robot's joints.
+    fn validate_trajectory(
+        &self,
+        keyed: &dyn Fn(&str, String) -> ScenarioError,
+    ) -> Result<(), ScenarioError> {
+        match &self.trajectory {
+            Trajectory::Cartesian(_) if self.robot.elbow().is_none() => {
+                let (index, kind) = self.trajectory.first_cartesian().unwrap_or((0, "start"));
+                let which = if index == 0 {
+                    "`trajectory.start`".to_owned()
+                } else {
+                    format!("segment {index} ({kind})")
+                };
+                Err(keyed(
+                    "trajectory",
+                    format!(
+                        "{which}: a Cartesian path needs the closed-form inverse kinematics of the elbow arm, and robot `{}` is not the elbow arm: use joint-space segments (`rest`, `joint`, `via`) without `trajectory.start`",
+                        self.robot.name()
+                    ),
+                ))
+            }
+            Trajectory::Cartesian(_) => Ok(()),
+            Trajectory::Joint(segments) => {
+                JointPath::new(&vec![0.0; self.robot.joints()], segments)
+                    .map(drop)
+                    .map_err(|error| keyed("trajectory", error.to_string()))
+            }
+        }
     }
 
     /// The run's timing.
@@ -479,8 +546,8 @@ impl Scenario {
     /// of the last phase.
     pub fn phases(&self) -> Vec<Phase> {
         let mut phases: Vec<Phase> = Vec::new();
-        for (start, end, segment) in self.trajectory.segments() {
-            let label = segment.phase.clone().unwrap_or_else(|| "-".to_owned());
+        for (start, end, phase) in self.trajectory.segments() {
+            let label = phase.unwrap_or("-").to_owned();
             match phases.last_mut() {
                 Some(last) if last.label == label => last.end = end,
                 _ => phases.push(Phase { label, start, end }),
