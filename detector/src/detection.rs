@@ -187,6 +187,8 @@ mod tests {
             end: 1.5,
             force: Some([1.0, 0.0, 0.0]),
             rate: None,
+            link: None,
+            point: None,
         };
         // Events at 0.0–0.1 (start-up, incorrect), 1.55–1.6 (within 5/k_σ = 0.1 after the
         // push: correct), 2.0 (incorrect).

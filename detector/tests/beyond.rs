@@ -218,10 +218,13 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 #[test]
 fn isolation_names_the_joints_a_force_loads() {
     let setup = common::setup();
-    let arm = setup.arm();
+    let arm = setup.elbow().unwrap();
     let scenario = held_at_rest([0.0; 3]);
     let q0 = arm
-        .inverse(&scenario.initial.position, scenario.initial.branch)
+        .inverse(
+            &scenario.initial.position.unwrap(),
+            scenario.initial.branch.unwrap(),
+        )
         .unwrap();
     let j = arm.jacobian(&q0);
     let column = |k: usize| [j[0][k], j[1][k], j[2][k]];

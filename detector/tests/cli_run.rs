@@ -158,7 +158,7 @@ fn unknown_options_are_refused() {
 #[test]
 fn a_diverging_run_stops_with_the_time_and_writes_nothing() {
     let mut scenario = common::scenario("ideal");
-    scenario.controller.kp = [1e7; 3];
+    scenario.controller.kp = [1e7; 3].into();
     let error = common::setup()
         .run(&scenario, EstimatorKind::Observer)
         .unwrap_err();

@@ -4,7 +4,7 @@
 use std::hint::black_box;
 
 use detector::kinematics::{Branch, Elbow, ElbowArm, FromDescription, InverseKinematics, Shoulder};
-use detector::trajectory::{JointReference, paper_path};
+use detector::trajectory::{JointMove, JointPath, JointReference, JointSegment, paper_path};
 use dynamics::{Chain, robots};
 
 use symdyn_test_support::allocator::{Counting, allocations};
@@ -21,6 +21,25 @@ fn kinematics_and_reference_samples_do_not_allocate() {
     let chain = Chain::<3>::from_description(&description).expect("three joints");
     let (body, frame) = dynamics::chain::frame_of(&description, "link3").expect("a frame");
     let (q, qd, p) = ([0.3, 0.9, -1.4], [0.5, -0.5, 1.0], [0.4, 0.2, 0.7]);
+    let segment = |motion| JointSegment {
+        motion,
+        phase: None,
+    };
+    let joint_path = JointPath::new(
+        &[0.0; 7],
+        &[
+            segment(JointMove::Joint {
+                to: vec![0.5; 7],
+                duration: 2.0,
+            }),
+            segment(JointMove::Rest { duration: 1.0 }),
+            segment(JointMove::Via {
+                points: vec![vec![0.2; 7], vec![-0.4; 7], vec![0.0; 7]],
+                durations: vec![1.0, 2.0, 1.5],
+            }),
+        ],
+    )
+    .expect("a valid joint-space path");
     // The counter sees allocations at all (so a zero below means something).
     assert!(allocations(|| drop(black_box(vec![1.0_f64; 3]))) > 0);
     let count = allocations(|| {
@@ -40,6 +59,7 @@ fn kinematics_and_reference_samples_do_not_allocate() {
             black_box(reference.path().sample(t));
             black_box(reference.path().phase_at(t));
             black_box(reference.sample(t)).expect("on the paper's path");
+            black_box(joint_path.sample::<7>(t)).expect("seven joints");
         }
     });
     assert_eq!(count, 0);

@@ -69,16 +69,19 @@ fn error_converges_exponentially_from_zero_estimate() {
     let scenario = common::scenario("ideal");
     let k0 = setup.k0(&scenario).unwrap();
     let model = dynamics::Elbow3R;
-    let q0 = setup
-        .arm()
-        .inverse(&scenario.initial.position, scenario.initial.branch)
+    let arm = *setup.elbow().unwrap();
+    let q0 = arm
+        .inverse(
+            &scenario.initial.position.unwrap(),
+            scenario.initial.branch.unwrap(),
+        )
         .unwrap();
     let mut plant = Plant::new(
         model,
-        *setup.arm(),
+        arm,
         State {
             q: q0,
-            qd: scenario.initial.velocity,
+            qd: scenario.initial.velocity.as_ref().unwrap().array().unwrap(),
         },
     );
     let mut observer = ReducedOrderObserver::<3>::new(k0).unwrap();

@@ -415,7 +415,6 @@ fn sample_near_keeps_the_desired_angles_continuous_across_pi() {
 #[test]
 fn a_run_tracks_a_path_on_which_a_joint_crosses_pi() {
     use detector::choice::EstimatorKind;
-    use detector::choice::ModelChoice;
     use detector::experiment::Setup;
     use detector::scenario::{BUILTIN, Scenario};
     let ideal = BUILTIN[0].1;
@@ -440,7 +439,7 @@ duration = 1.0
 "#
     );
     let scenario = Scenario::parse(&text, "behind").unwrap();
-    let setup = Setup::new(ModelChoice::Generated).unwrap();
+    let setup = Setup::table1().unwrap();
     let rows = setup.simulate(&scenario, EstimatorKind::Observer).unwrap();
     let last = rows.last().unwrap();
     assert!(last.q[0] > PI, "q1 ends at {}", last.q[0]);

@@ -563,6 +563,7 @@ impl Scenario {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::choice::DetectorKind;
 
     #[test]
     fn builtins_parse_and_have_the_paper_phases() {
@@ -615,7 +616,10 @@ mod tests {
         let scenario = Scenario::parse(&text, "uncommented").unwrap();
         let detection = &scenario.detection;
         assert_eq!(detection.detector, DetectorKind::Combined);
-        assert_eq!(detection.momentum_thresholds, Some([3.0, 10.0, 2.0]));
+        assert_eq!(
+            detection.momentum_thresholds.as_ref().and_then(|t| t.array()),
+            Some([3.0, 10.0, 2.0])
+        );
         assert_eq!(detection.momentum_margin, DEFAULT_MOMENTUM_MARGIN);
         assert_eq!(detection.momentum_floor, DEFAULT_MOMENTUM_FLOOR);
         assert_eq!(detection.arming_delay, 0.5);

@@ -223,6 +223,8 @@ mod tests {
             end,
             force: Some([1.0, 0.0, 0.0]),
             rate: None,
+            link: None,
+            point: None,
         }
     }
 

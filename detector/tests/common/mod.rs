@@ -2,17 +2,18 @@
 //! for every test in a binary, and the `detector` binary run from the outside.
 #![allow(dead_code, reason = "each test binary uses a different part")]
 
-use detector::choice::{EstimatorKind, ModelChoice};
+use detector::choice::EstimatorKind;
 use detector::experiment::{RunOutcome, Setup};
+use dynamics::Elbow3R;
 use detector::scenario::Scenario;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::sync::OnceLock;
 
-/// The default model's setup, built once.
-pub fn setup() -> &'static Setup {
-    static SETUP: OnceLock<Setup> = OnceLock::new();
-    SETUP.get_or_init(|| Setup::new(ModelChoice::default()).expect("the built-in arm sets up"))
+/// The Table 1 arm's setup with its generated model, built once.
+pub fn setup() -> &'static Setup<Elbow3R, 3> {
+    static SETUP: OnceLock<Setup<Elbow3R, 3>> = OnceLock::new();
+    SETUP.get_or_init(|| Setup::table1().expect("the built-in arm sets up"))
 }
 
 /// A built-in scenario.
