@@ -4,7 +4,7 @@
 use std::f64::consts::PI;
 
 use super::point::{Objective, values_at};
-use super::{BoundsError, Leaders, ObserverBounds, refined_bounds};
+use super::{BoundsError, Exact, Leaders, ObserverBounds, REFINE_TOLERANCE, refined_bounds};
 use dynamics::DynamicsModel;
 
 /// Largest grid accepted, in points.
@@ -101,6 +101,11 @@ pub fn observer_bounds<D: DynamicsModel<N>, const N: usize>(
         index[joint + 1..].fill(0);
     }
     let step = std::array::from_fn(|i| space.spacing(i));
-    refined_bounds(model, &space.ranges, step, &leaders)
+    refined_bounds(
+        &mut Exact(model),
+        &space.ranges,
+        step,
+        REFINE_TOLERANCE,
+        &leaders,
+    )
 }
-

@@ -31,7 +31,7 @@ mod space;
 
 pub use grid::{DEFAULT_GRID_POINTS, JointSpace, observer_bounds};
 pub use point::{coriolis_bound, inertia_eigenvalue_range};
-pub use sampled::{DEFAULT_SAMPLES, MAX_SAMPLES, SAMPLED_MARGIN, SAMPLE_SEED, sampled_bounds};
+pub use sampled::{DEFAULT_SAMPLES, MAX_SAMPLES, SAMPLE_SEED, SAMPLED_MARGIN, sampled_bounds};
 pub use space::search_ranges;
 
 use dynamics::DynamicsModel;
@@ -41,7 +41,8 @@ use serde::Serialize;
 
 /// How many of the best points found each extremum is refined from.
 const REFINED_STARTS: usize = 3;
-/// The compass search stops when its step falls below this fraction of the grid spacing.
+/// The compass search of the grid stops when its step falls below this fraction of the grid
+/// spacing.
 const REFINE_TOLERANCE: f64 = 1e-9;
 /// Largest number of compass-search iterations per start.
 const REFINE_ITERATIONS: usize = 400;
@@ -189,7 +190,6 @@ fn speed_margin(v_max: f64, eta: f64) -> Result<f64, BoundsError> {
     Ok(v_max + eta)
 }
 
-
 /// How the bounds of a run were found, as `summary.json` reports them.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(tag = "method", rename_all = "lowercase")]
@@ -247,7 +247,7 @@ pub fn arm_bounds<D: DynamicsModel<N>, const N: usize>(
     Ok((bounds.with_margin(SAMPLED_MARGIN), method))
 }
 
-/// The best `REFINED_STARTS` points of one objective, best first.
+/// The best [`REFINED_STARTS`] points of one objective, best first.
 #[derive(Debug, Clone, Copy)]
 struct Leaders<const N: usize> {
     entries: [Option<(f64, [f64; N])>; REFINED_STARTS],
@@ -271,12 +271,49 @@ impl<const N: usize> Leaders<N> {
     }
 }
 
+/// How a compass search evaluates an objective: the grid's exact evaluation, or the sampled
+/// search's warm-started one with an exact evaluation of the point it ends at.
+trait Evaluation<const N: usize> {
+    /// A refinement of `objective` starts at `q`.
+    fn start(&mut self, objective: Objective, q: &[f64; N]) -> Result<(), BoundsError>;
+    /// The objective at `q`.
+    fn value(&mut self, objective: Objective, q: &[f64; N]) -> Result<f64, BoundsError>;
+    /// The extremum a refinement ended at, as reported.
+    fn finish(
+        &mut self,
+        objective: Objective,
+        end: Extremum<N>,
+    ) -> Result<Extremum<N>, BoundsError>;
+}
+
+/// Every objective by [`values_at`]: exact.
+struct Exact<'a, D>(&'a D);
+
+impl<D: DynamicsModel<N>, const N: usize> Evaluation<N> for Exact<'_, D> {
+    fn start(&mut self, _objective: Objective, _q: &[f64; N]) -> Result<(), BoundsError> {
+        Ok(())
+    }
+
+    fn value(&mut self, objective: Objective, q: &[f64; N]) -> Result<f64, BoundsError> {
+        Ok(objective.of(&values_at(self.0, q, objective.needs_c0())?))
+    }
+
+    fn finish(
+        &mut self,
+        _objective: Objective,
+        end: Extremum<N>,
+    ) -> Result<Extremum<N>, BoundsError> {
+        Ok(end)
+    }
+}
+
 /// The four extrema, each refined from its leaders by a compass search inside `ranges` with
-/// the initial steps `step`, as bounds.
-fn refined_bounds<D: DynamicsModel<N>, const N: usize>(
-    model: &D,
+/// the initial steps `step` down to `tolerance` of them, as bounds.
+fn refined_bounds<const N: usize>(
+    evaluation: &mut dyn Evaluation<N>,
     ranges: &[[f64; 2]; N],
     step: [f64; N],
+    tolerance: f64,
     leaders: &[Leaders<N>; 4],
 ) -> Result<ObserverBounds<N>, BoundsError> {
     let mut best = [Extremum {
@@ -285,7 +322,10 @@ fn refined_bounds<D: DynamicsModel<N>, const N: usize>(
     }; 4];
     for ((objective, leaders), best) in Objective::ALL.iter().zip(leaders).zip(&mut best) {
         for &(value, q) in leaders.entries.iter().flatten() {
-            let refined = refine(model, ranges, step, *objective, Extremum { value, q })?;
+            let start = Extremum { value, q };
+            evaluation.start(*objective, &q)?;
+            let end = refine(evaluation, ranges, step, tolerance, *objective, start)?;
+            let refined = evaluation.finish(*objective, end)?;
             if refined.value > best.value {
                 *best = refined;
             }
@@ -307,16 +347,17 @@ fn refined_bounds<D: DynamicsModel<N>, const N: usize>(
 }
 
 /// Compass search for a local maximum of `objective` from `start`, inside `ranges`, from the
-/// steps `step` (0 for a fixed joint), halved when no move improves, down to
-/// `REFINE_TOLERANCE` of themselves.
-fn refine<D: DynamicsModel<N>, const N: usize>(
-    model: &D,
+/// steps `step` (0 for a fixed joint), halved when no move improves, down to `tolerance` of
+/// themselves.
+fn refine<const N: usize>(
+    evaluation: &mut dyn Evaluation<N>,
     ranges: &[[f64; 2]; N],
     mut step: [f64; N],
+    tolerance: f64,
     objective: Objective,
     start: Extremum<N>,
 ) -> Result<Extremum<N>, BoundsError> {
-    let stop: [f64; N] = step.map(|s| s * REFINE_TOLERANCE);
+    let stop: [f64; N] = step.map(|s| s * tolerance);
     let mut best = start;
     for _ in 0..REFINE_ITERATIONS {
         if (0..N).all(|i| step[i] <= stop[i]) {
@@ -328,7 +369,7 @@ fn refine<D: DynamicsModel<N>, const N: usize>(
                 let mut q = best.q;
                 let [lo, hi] = ranges[i];
                 q[i] = (q[i] + direction * step[i]).clamp(lo, hi);
-                let value = objective.of(&values_at(model, &q, objective.needs_c0())?);
+                let value = evaluation.value(objective, &q)?;
                 if value > best.value {
                     best = Extremum { value, q };
                     improved = true;

@@ -4,12 +4,15 @@ use super::{BoundsError, LINEARITY_TOLERANCE, POWER_ITERATIONS, POWER_TOLERANCE}
 use dynamics::DynamicsModel;
 use faer::{Mat, Side};
 
-/// The four quantities at one configuration.
+/// The quantities the objectives read at one configuration \[kg·m²\].
 #[derive(Debug, Clone, Copy)]
 pub(super) struct PointValues {
-    lambda_min: f64,
-    lambda_max: f64,
-    c0: f64,
+    /// λ_min(M(q)).
+    pub(super) lambda_min: f64,
+    /// λ_max(M(q)).
+    pub(super) lambda_max: f64,
+    /// c₀(q) (0 where it is not computed).
+    pub(super) c0: f64,
 }
 
 /// Which extremum a search looks for; each is written as a maximization.
@@ -84,28 +87,8 @@ pub fn coriolis_bound<D: DynamicsModel<N>, const N: usize>(
     model: &D,
     q: &[f64; N],
 ) -> Result<(f64, [f64; N]), BoundsError> {
-    let slices: [[[f64; N]; N]; N] = std::array::from_fn(|k| {
-        let unit = std::array::from_fn(|i| if i == k { 1.0 } else { 0.0 });
-        model.coriolis_matrix(q, &unit)
-    });
-    if !slices.iter().flatten().flatten().all(|x| x.is_finite()) {
-        return Err(BoundsError::NonFinite {
-            matrix: "C",
-            q: q.to_vec(),
-        });
-    }
-    let gram = Mat::from_fn(N, N, |k, l| {
-        (0..N)
-            .flat_map(|i| (0..N).map(move |j| (i, j)))
-            .map(|(i, j)| slices[k][i][j] * slices[l][i][j])
-            .sum::<f64>()
-    });
-    let eigen = gram
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|_| BoundsError::Eigen {
-            matrix: "the Gram matrix of C",
-            q: q.to_vec(),
-        })?;
+    let slices = coriolis_slices(model, q)?;
+    let eigen = gram_eigen(&slices, q)?;
     // Starts: the eigenvectors u_i of G and the pairs (u_i ± u_j)/√2. The eigenvectors alone
     // can span subspaces the iteration never leaves (for the elbow arm G is block diagonal).
     let u = |i: usize, k: usize| eigen.U()[(k, i)];
@@ -128,6 +111,63 @@ pub fn coriolis_bound<D: DynamicsModel<N>, const N: usize>(
     }
     check_linearity(model, q, &slices, &best.1)?;
     Ok(best)
+}
+
+/// The slices C_k = C(q, e_k) \[kg·m²\], checked finite.
+fn coriolis_slices<D: DynamicsModel<N>, const N: usize>(
+    model: &D,
+    q: &[f64; N],
+) -> Result<[[[f64; N]; N]; N], BoundsError> {
+    let slices: [[[f64; N]; N]; N] = std::array::from_fn(|k| {
+        let unit = std::array::from_fn(|i| if i == k { 1.0 } else { 0.0 });
+        model.coriolis_matrix(q, &unit)
+    });
+    if !slices.iter().flatten().flatten().all(|x| x.is_finite()) {
+        return Err(BoundsError::NonFinite {
+            matrix: "C",
+            q: q.to_vec(),
+        });
+    }
+    Ok(slices)
+}
+
+/// The eigen-decomposition of the Gram matrix G_kl = ⟨C_k, C_l⟩_F, eigenvalues ascending.
+fn gram_eigen<const N: usize>(
+    slices: &[[[f64; N]; N]; N],
+    q: &[f64; N],
+) -> Result<faer::linalg::solvers::SelfAdjointEigen<f64>, BoundsError> {
+    let gram = Mat::from_fn(N, N, |k, l| {
+        (0..N)
+            .flat_map(|i| (0..N).map(move |j| (i, j)))
+            .map(|(i, j)| slices[k][i][j] * slices[l][i][j])
+            .sum::<f64>()
+    });
+    gram.self_adjoint_eigen(Side::Lower)
+        .map_err(|_| BoundsError::Eigen {
+            matrix: "the Gram matrix of C",
+            q: q.to_vec(),
+        })
+}
+
+/// A lower bound of c₀(q) \[kg·m²\] from one start: the power iteration from `start`, or, with
+/// none, from the top eigenvector of the Gram matrix (its largest direction in the Frobenius
+/// sense); with the unit q̇ it reaches. The sampled search ranks its samples with the top
+/// eigenvector and warm-starts its compass steps from the previous maximizer, then takes
+/// [`coriolis_bound`] (every start) at the points it keeps.
+pub(super) fn coriolis_bound_from<D: DynamicsModel<N>, const N: usize>(
+    model: &D,
+    q: &[f64; N],
+    start: Option<[f64; N]>,
+) -> Result<(f64, [f64; N]), BoundsError> {
+    let slices = coriolis_slices(model, q)?;
+    let x0 = match start {
+        Some(x0) => x0,
+        None => {
+            let eigen = gram_eigen(&slices, q)?;
+            std::array::from_fn(|k| eigen.U()[(k, N - 1)])
+        }
+    };
+    Ok(tensor_power_iteration(&slices, x0))
 }
 
 /// Σ_k x_k C_k.
@@ -230,4 +270,3 @@ pub(super) fn values_at<D: DynamicsModel<N>, const N: usize>(
         c0,
     })
 }
-

@@ -77,10 +77,7 @@ struct CompareTask<'a> {
 impl ArmTask for CompareTask<'_> {
     type Output = anyhow::Result<(Vec<CaseResult>, String)>;
 
-    fn run<M: NominalModel<N> + 'static, const N: usize>(
-        self,
-        setup: Setup<M, N>,
-    ) -> Self::Output {
+    fn run<M: NominalModel<N> + 'static, const N: usize>(self, setup: Setup<M, N>) -> Self::Output {
         let mut results = Vec::with_capacity(self.cases.len());
         // One case at a time in memory (its rows are large), its two runs in parallel.
         for case in self.cases {

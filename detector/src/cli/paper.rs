@@ -64,10 +64,7 @@ struct PaperTask<'a> {
 impl ArmTask for PaperTask<'_> {
     type Output = anyhow::Result<Vec<(PaperRow, Vec<Cell>)>>;
 
-    fn run<M: NominalModel<N> + 'static, const N: usize>(
-        self,
-        setup: Setup<M, N>,
-    ) -> Self::Output {
+    fn run<M: NominalModel<N> + 'static, const N: usize>(self, setup: Setup<M, N>) -> Self::Output {
         let files = self.files;
         let mut outcomes: Vec<(&PaperRow, RunOutcome<N>)> = Vec::with_capacity(PAPER.len());
         for (row, scenario) in PAPER.iter().zip(self.scenarios) {

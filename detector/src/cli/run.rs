@@ -1,7 +1,9 @@
 //! `detector run`: one scenario, simulated and written out.
 
 use detector::choice::{DetectorKind, EstimatorKind, ModelChoice};
-use detector::experiment::{ArmRequest, ArmTask, DEFAULT_MAX_SAMPLES, NominalModel, Setup, dispatch};
+use detector::experiment::{
+    ArmRequest, ArmTask, DEFAULT_MAX_SAMPLES, NominalModel, Setup, dispatch,
+};
 use detector::report::{OutputDir, Summary, write_run};
 use detector::scenario::Scenario;
 use std::path::{Path, PathBuf};
@@ -116,10 +118,7 @@ struct RunTask<'a> {
 impl ArmTask for RunTask<'_> {
     type Output = anyhow::Result<Summary>;
 
-    fn run<M: NominalModel<N> + 'static, const N: usize>(
-        self,
-        setup: Setup<M, N>,
-    ) -> Self::Output {
+    fn run<M: NominalModel<N> + 'static, const N: usize>(self, setup: Setup<M, N>) -> Self::Output {
         let outcome = setup.run(self.scenario, self.estimator)?;
         Ok(write_run(self.files, Path::new(""), &outcome)?)
     }

@@ -207,10 +207,7 @@ struct SweepTask<'a> {
 impl ArmTask for SweepTask<'_> {
     type Output = anyhow::Result<(Vec<PointOutcome>, std::time::Duration)>;
 
-    fn run<M: NominalModel<N> + 'static, const N: usize>(
-        self,
-        setup: Setup<M, N>,
-    ) -> Self::Output {
+    fn run<M: NominalModel<N> + 'static, const N: usize>(self, setup: Setup<M, N>) -> Self::Output {
         let sweep = Sweep::new(&setup, self.scenario, self.grid, &self.limits)?;
         if sweep.total_samples() > ANNOUNCED_SAMPLES {
             announce(&sweep, &setup);

@@ -66,8 +66,9 @@ impl<'a, M: NominalModel<N>, const N: usize> ClosedLoop<'a, M, N> {
                         error,
                     }
                 })?;
-                let q = <[f64; N]>::try_from(q.as_slice())
-                    .map_err(|_| setup_error("`initial.position`: the elbow arm has 3 joints".into()))?;
+                let q = <[f64; N]>::try_from(q.as_slice()).map_err(|_| {
+                    setup_error("`initial.position`: the elbow arm has 3 joints".into())
+                })?;
                 (q, Some(branch))
             }
             (None, _, _) => {

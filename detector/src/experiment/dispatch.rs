@@ -17,8 +17,7 @@ pub trait ArmTask {
     /// What the task returns.
     type Output;
     /// Runs the task on `setup`.
-    fn run<M: NominalModel<N> + 'static, const N: usize>(self, setup: Setup<M, N>)
-    -> Self::Output;
+    fn run<M: NominalModel<N> + 'static, const N: usize>(self, setup: Setup<M, N>) -> Self::Output;
 }
 
 /// Which arm a task runs on, and how its setup is built.

@@ -57,9 +57,11 @@ pub fn run<M: NominalModel<N>, const N: usize>(
         })?),
         None => None,
     };
-    let k_r = scenario.residual.k_r.array::<N>().ok_or_else(|| {
-        closed_loop.setup_error(format!("`residual.k_r`: not {N} values"))
-    })?;
+    let k_r = scenario
+        .residual
+        .k_r
+        .array::<N>()
+        .ok_or_else(|| closed_loop.setup_error(format!("`residual.k_r`: not {N} values")))?;
     let (momentum_thresholds, momentum_calibration) = match given {
         Some(thresholds) => (Some(thresholds), None),
         None if !needs_thresholds => (None, None),

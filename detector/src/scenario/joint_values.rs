@@ -27,7 +27,13 @@ impl JointValues {
 
     /// Why there are not `joints` values (one per joint of `robot`), `None` when there are;
     /// with `text` (the file), the message starts at its line and column.
-    pub fn length_error(&self, key: &str, joints: usize, robot: &str, text: Option<&str>) -> Option<String> {
+    pub fn length_error(
+        &self,
+        key: &str,
+        joints: usize,
+        robot: &str,
+        text: Option<&str>,
+    ) -> Option<String> {
         if self.values.len() == joints {
             return None;
         }
@@ -97,12 +103,24 @@ mod tests {
         let text = "# gains\nkp = [70, 70, 70, 70]\n";
         let gains: Gains = toml::from_str(text).unwrap();
         assert_eq!(gains.kp.array::<4>(), Some([70.0; 4]));
-        assert_eq!(gains.kp.length_error("controller.kp", 4, "arm", Some(text)), None);
-        let error = gains.kp.length_error("controller.kp", 3, "elbow3r", Some(text)).unwrap();
+        assert_eq!(
+            gains.kp.length_error("controller.kp", 4, "arm", Some(text)),
+            None
+        );
+        let error = gains
+            .kp
+            .length_error("controller.kp", 3, "elbow3r", Some(text))
+            .unwrap();
         assert_eq!(
             error,
             "line 2, column 6 (`kp = [70, 70, 70, 70]`): `controller.kp`: expected 3 values, one per joint of robot `elbow3r`, got 4"
         );
-        assert!(gains.kp.length_error("controller.kp", 3, "elbow3r", None).unwrap().starts_with("`controller.kp`"));
+        assert!(
+            gains
+                .kp
+                .length_error("controller.kp", 3, "elbow3r", None)
+                .unwrap()
+                .starts_with("`controller.kp`")
+        );
     }
 }

@@ -18,9 +18,9 @@ pub use sections::{
 };
 
 use crate::bounds::MAX_SAMPLES;
+use crate::detection::Phase;
 use crate::robot::{DEFAULT_ROBOT, Robot};
 use crate::sensor::SensorSection;
-use crate::detection::Phase;
 use crate::simulation::{AppliedForce, ForceSchedule, Timing};
 use crate::trajectory::{JointPath, Trajectory};
 use dynamics::description::toml_error::one_line;
@@ -34,6 +34,22 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ("ideal", include_str!("../../scenarios/ideal.toml")),
     ("uncertain", include_str!("../../scenarios/uncertain.toml")),
     ("compliant", include_str!("../../scenarios/compliant.toml")),
+    (
+        "puma560-pick",
+        include_str!("../../scenarios/puma560-pick.toml"),
+    ),
+    (
+        "puma560-pick-ideal",
+        include_str!("../../scenarios/puma560-pick-ideal.toml"),
+    ),
+    (
+        "panda7-pick",
+        include_str!("../../scenarios/panda7-pick.toml"),
+    ),
+    (
+        "panda7-pick-ideal",
+        include_str!("../../scenarios/panda7-pick-ideal.toml"),
+    ),
 ];
 
 /// The start-up stretch of a run \[s\] (x̂₂(0) = 0 against q̇(0) ≠ 0): the observer converges
@@ -266,7 +282,10 @@ impl Scenario {
             ("residual.k_r", &self.residual.k_r),
         ];
         let optional = [
-            ("detection.momentum_thresholds", &self.detection.momentum_thresholds),
+            (
+                "detection.momentum_thresholds",
+                &self.detection.momentum_thresholds,
+            ),
             ("initial.q", &self.initial.q),
             ("initial.velocity", &self.initial.velocity),
         ];
@@ -617,7 +636,10 @@ mod tests {
         let detection = &scenario.detection;
         assert_eq!(detection.detector, DetectorKind::Combined);
         assert_eq!(
-            detection.momentum_thresholds.as_ref().and_then(|t| t.array()),
+            detection
+                .momentum_thresholds
+                .as_ref()
+                .and_then(|t| t.array()),
             Some([3.0, 10.0, 2.0])
         );
         assert_eq!(detection.momentum_margin, DEFAULT_MOMENTUM_MARGIN);

@@ -49,8 +49,7 @@ impl<P: DynamicsModel<N>, K: ContactModel<N>, const N: usize> Plant<P, K, N> {
 
     /// The external joint torque τ_ext = Jᵀ f_ext \[N·m\] at the current state and `t` \[s\].
     pub fn external_torque(&self, forces: &ForceSchedule, t: f64, side: Side) -> [f64; N] {
-        self.contact
-            .external_torque(&self.state.q, forces, t, side)
+        self.contact.external_torque(&self.state.q, forces, t, side)
     }
 
     /// q̈ \[rad/s²\] = M⁻¹(τ_m + τ_ext − C q̇ − g) at `state` with the forces of `forces` at

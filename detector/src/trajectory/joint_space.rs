@@ -163,7 +163,10 @@ impl JointPath {
                     for &duration in durations {
                         positive("durations", duration)?;
                     }
-                    (points.iter().map(Vec::as_slice).collect(), durations.clone())
+                    (
+                        points.iter().map(Vec::as_slice).collect(),
+                        durations.clone(),
+                    )
                 }
             };
             // Knots of every joint through the segment's start and its points.

@@ -125,7 +125,9 @@ enum RawAngle {
     Text(String),
 }
 
-pub(super) fn angle_radians<'de, D: serde::Deserializer<'de>>(deserializer: D) -> Result<f64, D::Error> {
+pub(super) fn angle_radians<'de, D: serde::Deserializer<'de>>(
+    deserializer: D,
+) -> Result<f64, D::Error> {
     match RawAngle::deserialize(deserializer)? {
         RawAngle::Number(x) => Ok(x),
         RawAngle::Text(text) => Angle::parse(&text)

@@ -4,8 +4,8 @@
 
 use detector::choice::EstimatorKind;
 use detector::experiment::{RunOutcome, Setup};
-use dynamics::Elbow3R;
 use detector::scenario::Scenario;
+use dynamics::Elbow3R;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::sync::OnceLock;
