@@ -79,8 +79,10 @@ impl<const N: usize> ChainPoint<N> {
 
 impl<const N: usize> ContactPoint<N> for ChainPoint<N> {
     fn position(&self, q: &[f64; N]) -> [f64; 3] {
+        // `new` keeps 1 ≤ body ≤ N.
         self.chain
-            .frame_pose(q, self.body, &dynamics::chain::Transform::IDENTITY)
+            .body_poses(q)
+            .get(self.body - 1)
             .map_or([f64::NAN; 3], |pose| pose.apply(self.point))
     }
 
