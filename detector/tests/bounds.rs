@@ -346,3 +346,43 @@ fn unphysical_models_and_speeds_are_errors() {
         assert!(bounds.k0_pointwise(v_max, eta).is_err());
     }
 }
+
+/// The random search of the arms of more than 3 joints, run on the Table 1 arm: from its
+/// default number of samples, refined, it finds the grid's extrema to within its margin, and
+/// the margin then makes its bounds the safe side of them.
+#[test]
+fn sampling_finds_the_grid_extrema_within_the_margin() {
+    use detector::bounds::{
+        DEFAULT_SAMPLES, SAMPLE_SEED, SAMPLED_MARGIN, sampled_bounds, search_ranges,
+    };
+    let grid = table1_bounds();
+    let description = robots::builtin("elbow3r").unwrap();
+    let ranges = search_ranges::<3>(&description).unwrap();
+    let sampled = sampled_bounds(&Elbow3R, &ranges, DEFAULT_SAMPLES, SAMPLE_SEED).unwrap();
+    let pairs = [
+        ("λ₁", sampled.lambda1.value, grid.lambda1.value),
+        ("λ₂", sampled.lambda2.value, grid.lambda2.value),
+        ("c̄₀", sampled.c0_bar.value, grid.c0_bar.value),
+        (
+            "max c₀/λ_min",
+            sampled.c0_over_lambda_min.value,
+            grid.c0_over_lambda_min.value,
+        ),
+    ];
+    for (name, sampled, grid) in pairs {
+        let relative = (sampled - grid).abs() / grid;
+        assert!(
+            relative <= SAMPLED_MARGIN,
+            "{name}: {sampled} vs grid {grid}"
+        );
+    }
+    let widened = sampled.with_margin(SAMPLED_MARGIN);
+    assert!(widened.lambda1.value <= grid.lambda1.value);
+    assert!(widened.lambda2.value >= grid.lambda2.value);
+    assert!(widened.c0_bar.value >= grid.c0_bar.value);
+    // The same seed, the same bounds.
+    assert_eq!(
+        sampled,
+        sampled_bounds(&Elbow3R, &ranges, DEFAULT_SAMPLES, SAMPLE_SEED).unwrap()
+    );
+}

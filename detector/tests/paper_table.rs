@@ -141,3 +141,17 @@ fn compliant_observer_detects_every_push_as_the_paper() {
     assert_false_alarms_at(d, &[0.007]);
     assert!(row_cells(d, &PAPER[4]).iter().all(|c| c.agrees));
 }
+
+/// `detector paper` writes the report of the baseline, byte for byte: the lab made generic
+/// over the joint count runs the Table 1 arm exactly as before (`golden/paper_report.md` is
+/// the `report.md` of commit 8e5f21b, before the lab ran other arms).
+#[test]
+fn the_paper_report_is_the_baseline_byte_for_byte() {
+    let out = common::scratch("paper-golden");
+    let output = common::detector(&["paper", "--out", out.to_str().unwrap()]);
+    assert!(output.status.success(), "{}", common::stderr(&output));
+    let report = std::fs::read(out.join("report.md")).unwrap();
+    let golden = include_bytes!("golden/paper_report.md");
+    assert!(report == golden, "report.md differs from the baseline");
+    std::fs::remove_dir_all(&out).unwrap();
+}

@@ -585,13 +585,26 @@ mod tests {
     use crate::choice::DetectorKind;
 
     #[test]
-    fn builtins_parse_and_have_the_paper_phases() {
+    fn builtins_parse_and_have_their_phases() {
+        let labels = |scenario: &Scenario| -> Vec<String> {
+            scenario.phases().into_iter().map(|p| p.label).collect()
+        };
         for (name, _) in BUILTIN {
             let scenario = Scenario::load(name).unwrap();
             assert_eq!(&scenario.name, name);
-            let labels: Vec<String> = scenario.phases().into_iter().map(|p| p.label).collect();
-            assert_eq!(labels, ["A", "B", "C", "D", "E", "F", "G"]);
-            assert_eq!(scenario.force.len(), 4);
+            if ["ideal", "uncertain", "compliant"].contains(name) {
+                assert_eq!(scenario.robot.name(), "elbow3r");
+                assert_eq!(labels(&scenario), ["A", "B", "C", "D", "E", "F", "G"]);
+                assert_eq!(scenario.force.len(), 4);
+            } else {
+                let task = [
+                    "home", "approach", "pick", "lift", "transfer", "place", "retreat", "return",
+                    "home",
+                ];
+                assert_eq!(labels(&scenario), task, "{name}");
+                assert_eq!(scenario.trajectory.duration(), 13.0, "{name}");
+                assert_eq!(scenario.force.len(), 2, "{name}");
+            }
         }
     }
 
