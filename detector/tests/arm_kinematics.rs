@@ -96,8 +96,8 @@ fn jacobians_match_finite_differences<const N: usize>(robot: &str) {
             };
             let (jacobian, position) = chain.point_jacobian(&q, body, point).unwrap();
             let pose = chain.frame_pose(&q, body, &frame).unwrap();
-            for k in 0..3 {
-                assert_relative_eq!(position[k], pose.translation[k], epsilon = 1e-12);
+            for (p, t) in position.iter().zip(pose.translation) {
+                assert_relative_eq!(*p, t, epsilon = 1e-12);
             }
             for j in 0..N {
                 let shifted = |by: f64| {
@@ -107,14 +107,10 @@ fn jacobians_match_finite_differences<const N: usize>(robot: &str) {
                 };
                 let (plus, minus) = (shifted(h), shifted(-h));
                 let omega = rotation_between(&minus, &plus);
-                for k in 0..3 {
+                for (k, omega) in omega.iter().enumerate() {
                     let velocity = (plus.translation[k] - minus.translation[k]) / (2.0 * h);
                     assert_relative_eq!(jacobian.linear[k][j], velocity, epsilon = 1e-7);
-                    assert_relative_eq!(
-                        jacobian.angular[k][j],
-                        omega[k] / (2.0 * h),
-                        epsilon = 1e-7
-                    );
+                    assert_relative_eq!(jacobian.angular[k][j], omega / (2.0 * h), epsilon = 1e-7);
                 }
             }
         }

@@ -55,8 +55,8 @@ fn moves_reach_their_points_at_rest() {
     ];
     for (t, q, at_rest) in knots {
         let sample = path.sample::<3>(t).unwrap();
-        for i in 0..3 {
-            assert_relative_eq!(sample.q[i], q[i], epsilon = 1e-12);
+        for (i, q) in q.iter().enumerate() {
+            assert_relative_eq!(sample.q[i], *q, epsilon = 1e-12);
             if at_rest {
                 assert!(
                     sample.qd[i].abs() < 1e-12,

@@ -144,7 +144,7 @@ fn compliant_observer_detects_every_push_as_the_paper() {
 
 /// `detector paper` writes the report of the baseline, byte for byte: the lab made generic
 /// over the joint count runs the Table 1 arm exactly as before (`golden/paper_report.md` is
-/// the `report.md` of commit 8e5f21b, before the lab ran other arms).
+/// the `report.md` of commit 8e5f21b, before the lab ran other arms, with its detection heading now citing eq. 25).
 #[test]
 fn the_paper_report_is_the_baseline_byte_for_byte() {
     let out = common::scratch("paper-golden");

@@ -82,6 +82,10 @@ fn left_looking<const N: usize>(
 }
 
 /// [`cholesky_solve`] right-looking.
+#[allow(
+    clippy::needless_range_loop,
+    reason = "the update reads row k and writes row i of the same matrix"
+)]
 fn right_looking<const N: usize>(
     a: &[[f64; N]; N],
     b: &[f64; N],

@@ -1,5 +1,5 @@
 //! Bounds on the inertia and Coriolis matrices over the joint space, and the observer gain k₀
-//! they give (paper eqs. 2–5, 22, 23; DESIGN §3):
+//! they give (paper eqs. 2–5, 22, 23):
 //!
 //! - λ₁ = min_q λ_min(M(q))/2 and λ₂ = max_q λ_max(M(q))/2 (eq. 3), so that
 //!   λ₁‖x‖² ≤ ½ xᵀM(q)x ≤ λ₂‖x‖² (eq. 2);

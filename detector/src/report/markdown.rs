@@ -6,7 +6,7 @@ use super::paper::{Cell, PaperRow, markdown_table};
 use crate::experiment::{NominalModel, Setup};
 use std::fmt::Write as _;
 
-/// The paper's values of the observer bounds (DESIGN §3): c̄₀, λ₁, λ₂ and k₀.
+/// The paper's values of the observer bounds (eqs. 3, 5, 23; see docs/paper.md): c̄₀, λ₁, λ₂ and k₀.
 pub const PAPER_BOUNDS: (f64, f64, f64, f64) = (1.96239, 0.0473947, 59.0 / 32.0, 103.5);
 
 /// The whole report; `table` and `summaries` are in the order of `rows`.
@@ -42,7 +42,7 @@ pub fn paper_report<M: NominalModel<N>, const N: usize>(
         out,
         "| k₀ = c̄₀(v_max + η)/(2λ₁), v_max = 4, η = 1 rad/s [1/s] | {project_k0:.2} | ≈ {k0} |\n"
     );
-    let _ = writeln!(out, "## Detection (DESIGN §4)\n");
+    let _ = writeln!(out, "## Detection (eq. 25)\n");
     let _ = writeln!(
         out,
         "Each cell: the project's result · the paper's; **≠** marks a difference. A detection reads \

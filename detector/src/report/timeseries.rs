@@ -1,4 +1,4 @@
-//! `timeseries.csv`: one row per sample with every signal of the run (DESIGN §5).
+//! `timeseries.csv`: one row per sample with every signal of the run.
 
 use crate::detection::{Phase, phase_at};
 use crate::simulation::Row;

@@ -1,4 +1,4 @@
-//! The desired end-effector path of the paper's experiment (Fig. 2, digitized in DESIGN §4).
+//! The desired end-effector path of the paper's experiment (Fig. 2, digitized in docs/paper.md).
 
 use std::f64::consts::PI;
 
@@ -9,7 +9,7 @@ const START: [f64; 3] = [0.4, 0.5, 0.7];
 /// Centre of both circles \[m\], base frame (radius 0.3 m).
 const CENTER: [f64; 3] = [0.4, 0.2, 0.7];
 
-/// The paper's path, 13 s (DESIGN §4):
+/// The paper's path, 13 s:
 ///
 /// | phase | time \[s\] | motion |
 /// |---|---|---|
