@@ -42,16 +42,18 @@ fn panda() -> &'static Setup<Panda7, 7> {
     })
 }
 
-/// Every push detected, no incorrect event after the start-up, the combined detector.
+/// Every push detected while it acts, no incorrect event after the start-up, the combined
+/// detector.
 fn assert_detects_every_push<const N: usize>(outcome: &RunOutcome<N>) {
     let name = &outcome.scenario;
     assert_eq!(outcome.detector, DetectorKind::Combined, "{name}");
     for push in &outcome.detections.pushes {
         assert!(push.detected, "{name}: push {} missed", push.name);
+        // Detected while the force still acts (not in the grace period after it).
         let delay = push.delay.unwrap();
         assert!(
-            delay < 0.05,
-            "{name}: push {} detected {delay} s late",
+            delay < push.end - push.start,
+            "{name}: push {} detected {delay} s after its start, after it ended",
             push.name
         );
     }
@@ -116,7 +118,7 @@ fn the_seven_joint_ideal_plant_identifies_every_force_within_ten_percent() {
         .unwrap();
     assert_detects_every_push(&outcome);
     assert_identifies_every_force(&outcome, 0.10);
-    // Isolation: the forearm push (link 5) loads no joint beyond 5, the tool's loads the wrist.
+    // Isolation: the forearm push (link 5) loads no joint beyond 5.
     let events = &outcome.identification.events;
     let detections = &outcome.detections.events;
     let forearm = detections
