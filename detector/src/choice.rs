@@ -105,7 +105,8 @@ impl fmt::Display for DetectorKind {
 /// `detector eval` evaluates), by the name the command line and the reports spell it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
 pub enum ModelChoice {
-    /// The model generated at build time from the robot's description in `dynamics/robots/` (built-in robots only).
+    /// The model generated at build time from the robot's description in `dynamics/robots/`
+    /// (built-in robots only).
     #[default]
     Generated,
     /// The generic recursive Newton–Euler path.

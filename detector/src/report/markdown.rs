@@ -6,7 +6,8 @@ use super::paper::{Cell, PaperRow, markdown_table};
 use crate::experiment::{NominalModel, Setup};
 use std::fmt::Write as _;
 
-/// The paper's values of the observer bounds (eqs. 3, 5, 23; see docs/paper.md): c̄₀, λ₁, λ₂ and k₀.
+/// The paper's values of the observer bounds (eqs. 3, 5, 23; see docs/paper.md): c̄₀, λ₁, λ₂
+/// and k₀.
 pub const PAPER_BOUNDS: (f64, f64, f64, f64) = (1.96239, 0.0473947, 59.0 / 32.0, 103.5);
 
 /// The whole report; `table` and `summaries` are in the order of `rows`.
