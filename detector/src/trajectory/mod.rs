@@ -13,7 +13,6 @@ mod quintic;
 mod segment;
 
 use detector_core::parameter::Shorts;
-use dynamics::description::fixed_array;
 use dynamics::description::validate::short;
 use serde::Deserialize;
 
@@ -128,27 +127,25 @@ enum Geometry {
 /// phase = "A"
 /// ```
 #[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(try_from = "RawPath")]
+#[serde(try_from = "Trajectory")]
 pub struct Path {
     start: [f64; 3],
     segments: Vec<Segment>,
     pieces: Vec<Piece>,
 }
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawPath {
-    #[serde(deserialize_with = "fixed_array::deserialize")]
-    start: [f64; 3],
-    #[serde(default)]
-    segment: Vec<Segment>,
-}
-
-impl TryFrom<RawPath> for Path {
+/// A path is read as a scenario's `[trajectory]` is ([`Trajectory`]), and must be Cartesian.
+impl TryFrom<Trajectory> for Path {
     type Error = TrajectoryError;
 
-    fn try_from(raw: RawPath) -> Result<Path, TrajectoryError> {
-        Path::new(raw.start, raw.segment)
+    fn try_from(trajectory: Trajectory) -> Result<Path, TrajectoryError> {
+        match trajectory {
+            Trajectory::Cartesian(path) => Ok(path),
+            Trajectory::Joint(_) => Err(TrajectoryError::Start {
+                problem: "missing: a Cartesian path starts at the end effector's position [m]"
+                    .to_owned(),
+            }),
+        }
     }
 }
 

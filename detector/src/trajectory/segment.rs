@@ -1,6 +1,6 @@
 //! Cartesian path segments and how a scenario file writes them.
 
-use dynamics::description::{Angle, fixed_array};
+use dynamics::description::Angle;
 use serde::Deserialize;
 
 /// One piece of motion of the end effector, in the base frame. Each starts where the
@@ -67,8 +67,7 @@ impl Motion {
 /// duration = 2.0            # s
 /// phase = "B"               # optional
 /// ```
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(from = "RawSegment")]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Segment {
     /// The motion.
     pub motion: Motion,
@@ -133,59 +132,5 @@ pub(super) fn angle_radians<'de, D: serde::Deserializer<'de>>(
         RawAngle::Text(text) => Angle::parse(&text)
             .map(Angle::radians)
             .map_err(serde::de::Error::custom),
-    }
-}
-
-#[derive(Deserialize)]
-#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
-enum RawSegment {
-    Rest {
-        duration: f64,
-        phase: Option<String>,
-    },
-    Line {
-        #[serde(deserialize_with = "fixed_array::deserialize")]
-        to: [f64; 3],
-        duration: f64,
-        phase: Option<String>,
-    },
-    Arc {
-        #[serde(deserialize_with = "fixed_array::deserialize")]
-        center: [f64; 3],
-        #[serde(deserialize_with = "fixed_array::deserialize")]
-        axis: [f64; 3],
-        #[serde(deserialize_with = "angle_radians")]
-        angle: f64,
-        duration: f64,
-        phase: Option<String>,
-    },
-}
-
-impl From<RawSegment> for Segment {
-    fn from(raw: RawSegment) -> Segment {
-        let (motion, phase) = match raw {
-            RawSegment::Rest { duration, phase } => (Motion::Rest { duration }, phase),
-            RawSegment::Line {
-                to,
-                duration,
-                phase,
-            } => (Motion::Line { to, duration }, phase),
-            RawSegment::Arc {
-                center,
-                axis,
-                angle,
-                duration,
-                phase,
-            } => (
-                Motion::Arc {
-                    center,
-                    axis,
-                    angle,
-                    duration,
-                },
-                phase,
-            ),
-        };
-        Segment { motion, phase }
     }
 }
