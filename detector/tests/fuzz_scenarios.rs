@@ -19,6 +19,7 @@ use detector::report::{Summary, plot, timeseries};
 use detector::scenario::{BUILTIN, STARTUP_END, Scenario};
 use detector::sweep::{Grid, Limits, Sweep, table, tradeoff};
 use proptest::prelude::*;
+use symdyn_test_support::mutation::Mutator;
 
 const FILE: &str = "scenarios/fuzz.toml";
 
@@ -96,161 +97,15 @@ const EXTREMES: &[&str] = &[
     "\"pi/0\"",
 ];
 
-/// One edit of a scenario's text.
-#[derive(Debug, Clone)]
-enum Mutation {
-    FlipByte { at: usize, bits: u8 },
-    DeleteLine(usize),
-    DuplicateLine(usize),
-    Truncate(usize),
-    SwapNumbers(usize, usize),
-    SwapValues(usize, usize),
-    Extreme { number: usize, with: usize },
-    Insert { at: usize, fragment: usize },
-}
+/// The edits of a scenario's text.
+const MUTATOR: Mutator = Mutator {
+    extremes: EXTREMES,
+    fragments: FRAGMENTS,
+};
 
-fn mutation() -> impl Strategy<Value = Mutation> {
-    prop_oneof![
-        (any::<usize>(), 1u8..=255).prop_map(|(at, bits)| Mutation::FlipByte { at, bits }),
-        any::<usize>().prop_map(Mutation::DeleteLine),
-        any::<usize>().prop_map(Mutation::DuplicateLine),
-        any::<usize>().prop_map(Mutation::Truncate),
-        (any::<usize>(), any::<usize>()).prop_map(|(a, b)| Mutation::SwapNumbers(a, b)),
-        (any::<usize>(), any::<usize>()).prop_map(|(a, b)| Mutation::SwapValues(a, b)),
-        (any::<usize>(), 0..EXTREMES.len())
-            .prop_map(|(number, with)| Mutation::Extreme { number, with }),
-        (any::<usize>(), 0..FRAGMENTS.len())
-            .prop_map(|(at, fragment)| Mutation::Insert { at, fragment }),
-    ]
-}
-
-/// The byte ranges of the number-like tokens of `text`.
-fn numbers(text: &str) -> Vec<std::ops::Range<usize>> {
-    let bytes = text.as_bytes();
-    let mut spans = Vec::new();
-    let mut i = 0;
-    while i < bytes.len() {
-        let starts = bytes[i].is_ascii_digit()
-            || (bytes[i] == b'-' && bytes.get(i + 1).is_some_and(u8::is_ascii_digit));
-        if starts && (i == 0 || !bytes[i - 1].is_ascii_alphanumeric()) {
-            let start = i;
-            i += 1;
-            while i < bytes.len() && matches!(bytes[i], b'0'..=b'9' | b'.' | b'e' | b'E' | b'-') {
-                i += 1;
-            }
-            spans.push(start..i);
-        } else {
-            i += 1;
-        }
-    }
-    spans
-}
-
-/// The byte ranges of the values of `key = value` lines (up to a comment or the line's end).
-fn values(text: &str) -> Vec<std::ops::Range<usize>> {
-    let mut spans = Vec::new();
-    let mut offset = 0;
-    for line in text.split_inclusive('\n') {
-        if !line.trim_start().starts_with('#')
-            && let Some(equals) = line.find(" = ")
-        {
-            let start = equals + 3;
-            let end = line[start..]
-                .find(" #")
-                .map_or(line.trim_end().len(), |i| start + i)
-                .max(start);
-            spans.push(offset + start..offset + end);
-        }
-        offset += line.len();
-    }
-    spans
-}
-
-/// `text` with the spans `a` and `b` (disjoint) swapped.
-fn swap(text: &str, a: &std::ops::Range<usize>, b: &std::ops::Range<usize>) -> String {
-    let (a, b) = if a.start <= b.start { (a, b) } else { (b, a) };
-    if a.end > b.start {
-        return text.to_owned();
-    }
-    format!(
-        "{}{}{}{}{}",
-        &text[..a.start],
-        &text[b.clone()],
-        &text[a.end..b.start],
-        &text[a.clone()],
-        &text[b.end..]
-    )
-}
-
-fn apply(text: &str, mutation: &Mutation) -> String {
-    let lines: Vec<&str> = text.split_inclusive('\n').collect();
-    let pick = |spans: Vec<std::ops::Range<usize>>, a: usize, b: usize| {
-        if spans.len() < 2 {
-            return text.to_owned();
-        }
-        swap(text, &spans[a % spans.len()], &spans[b % spans.len()])
-    };
-    match *mutation {
-        Mutation::FlipByte { at, bits } => {
-            let mut bytes = text.as_bytes().to_vec();
-            if !bytes.is_empty() {
-                let at = at % bytes.len();
-                bytes[at] ^= bits;
-            }
-            String::from_utf8_lossy(&bytes).into_owned()
-        }
-        Mutation::DeleteLine(at) if !lines.is_empty() => {
-            let at = at % lines.len();
-            lines
-                .iter()
-                .enumerate()
-                .filter(|&(i, _)| i != at)
-                .map(|(_, l)| *l)
-                .collect()
-        }
-        Mutation::DuplicateLine(at) if !lines.is_empty() => {
-            let at = at % lines.len();
-            let mut out: Vec<&str> = lines.clone();
-            out.insert(at, lines[at]);
-            out.concat()
-        }
-        Mutation::Truncate(at) => {
-            let at = at % (text.len() + 1);
-            String::from_utf8_lossy(&text.as_bytes()[..at]).into_owned()
-        }
-        Mutation::SwapNumbers(a, b) => pick(numbers(text), a, b),
-        Mutation::SwapValues(a, b) => pick(values(text), a, b),
-        Mutation::Extreme { number, with } => {
-            let spans = numbers(text);
-            if spans.is_empty() {
-                return text.to_owned();
-            }
-            let span = spans[number % spans.len()].clone();
-            format!(
-                "{}{}{}",
-                &text[..span.start],
-                EXTREMES[with],
-                &text[span.end..]
-            )
-        }
-        Mutation::Insert { at, fragment } => {
-            let mut at = at % (text.len() + 1);
-            while !text.is_char_boundary(at) {
-                at -= 1;
-            }
-            format!("{}{}{}", &text[..at], FRAGMENTS[fragment], &text[at..])
-        }
-        Mutation::DeleteLine(_) | Mutation::DuplicateLine(_) => text.to_owned(),
-    }
-}
-
+/// One of the seeds after one to four edits.
 fn mutated() -> impl Strategy<Value = String> {
-    let seeds = seeds();
-    (0..seeds.len(), prop::collection::vec(mutation(), 1..=4)).prop_map(move |(seed, edits)| {
-        edits
-            .iter()
-            .fold(seeds[seed].clone(), |text, edit| apply(&text, edit))
-    })
+    MUTATOR.mutated(seeds())
 }
 
 /// Every error is one line naming the file.

@@ -13,6 +13,7 @@
 use dynamics_gen::RobotDescription;
 use dynamics_gen::description::{DescriptionError, UrdfOptions};
 use proptest::prelude::*;
+use symdyn_test_support::mutation::Mutator;
 
 const TOML_FILE: &str = "robots/fuzz.toml";
 const URDF_FILE: &str = "robots/fuzz.urdf";
@@ -163,138 +164,15 @@ const EXTREMES: &[&str] = &[
     "\"1e400deg\"",
 ];
 
-/// One edit of a description's text.
-#[derive(Debug, Clone)]
-enum Mutation {
-    FlipByte { at: usize, bits: u8 },
-    DeleteLine(usize),
-    DuplicateLine(usize),
-    Truncate(usize),
-    SwapNumbers(usize, usize),
-    Extreme { number: usize, with: usize },
-    Insert { at: usize, fragment: usize },
-}
+/// The edits of a description's text.
+const MUTATOR: Mutator = Mutator {
+    extremes: EXTREMES,
+    fragments: FRAGMENTS,
+};
 
-fn mutation() -> impl Strategy<Value = Mutation> {
-    prop_oneof![
-        (any::<usize>(), 1u8..=255).prop_map(|(at, bits)| Mutation::FlipByte { at, bits }),
-        any::<usize>().prop_map(Mutation::DeleteLine),
-        any::<usize>().prop_map(Mutation::DuplicateLine),
-        any::<usize>().prop_map(Mutation::Truncate),
-        (any::<usize>(), any::<usize>()).prop_map(|(a, b)| Mutation::SwapNumbers(a, b)),
-        (any::<usize>(), 0..EXTREMES.len())
-            .prop_map(|(number, with)| Mutation::Extreme { number, with }),
-        (any::<usize>(), 0..FRAGMENTS.len())
-            .prop_map(|(at, fragment)| Mutation::Insert { at, fragment }),
-    ]
-}
-
-/// The byte ranges of the number-like tokens of `text`.
-fn numbers(text: &str) -> Vec<std::ops::Range<usize>> {
-    let bytes = text.as_bytes();
-    let mut spans = Vec::new();
-    let mut i = 0;
-    while i < bytes.len() {
-        let starts = bytes[i].is_ascii_digit()
-            || (bytes[i] == b'-' && bytes.get(i + 1).is_some_and(u8::is_ascii_digit));
-        if starts && (i == 0 || !bytes[i - 1].is_ascii_alphanumeric()) {
-            let start = i;
-            i += 1;
-            while i < bytes.len() && matches!(bytes[i], b'0'..=b'9' | b'.' | b'e' | b'E' | b'-') {
-                i += 1;
-            }
-            spans.push(start..i);
-        } else {
-            i += 1;
-        }
-    }
-    spans
-}
-
-fn apply(text: &str, mutation: &Mutation) -> String {
-    let lines: Vec<&str> = text.split_inclusive('\n').collect();
-    match *mutation {
-        Mutation::FlipByte { at, bits } => {
-            let mut bytes = text.as_bytes().to_vec();
-            if !bytes.is_empty() {
-                let at = at % bytes.len();
-                bytes[at] ^= bits;
-            }
-            String::from_utf8_lossy(&bytes).into_owned()
-        }
-        Mutation::DeleteLine(at) if !lines.is_empty() => {
-            let at = at % lines.len();
-            lines
-                .iter()
-                .enumerate()
-                .filter(|&(i, _)| i != at)
-                .map(|(_, l)| *l)
-                .collect()
-        }
-        Mutation::DuplicateLine(at) if !lines.is_empty() => {
-            let at = at % lines.len();
-            let mut out: Vec<&str> = lines.clone();
-            out.insert(at, lines[at]);
-            out.concat()
-        }
-        Mutation::Truncate(at) => {
-            let at = at % (text.len() + 1);
-            String::from_utf8_lossy(&text.as_bytes()[..at]).into_owned()
-        }
-        Mutation::SwapNumbers(a, b) => {
-            let spans = numbers(text);
-            if spans.len() < 2 {
-                return text.to_owned();
-            }
-            let (mut a, mut b) = (
-                spans[a % spans.len()].clone(),
-                spans[b % spans.len()].clone(),
-            );
-            if a.start > b.start {
-                std::mem::swap(&mut a, &mut b);
-            }
-            if a == b {
-                return text.to_owned();
-            }
-            format!(
-                "{}{}{}{}{}",
-                &text[..a.start],
-                &text[b.clone()],
-                &text[a.end..b.start],
-                &text[a.clone()],
-                &text[b.end..]
-            )
-        }
-        Mutation::Extreme { number, with } => {
-            let spans = numbers(text);
-            if spans.is_empty() {
-                return text.to_owned();
-            }
-            let span = spans[number % spans.len()].clone();
-            format!(
-                "{}{}{}",
-                &text[..span.start],
-                EXTREMES[with],
-                &text[span.end..]
-            )
-        }
-        Mutation::Insert { at, fragment } => {
-            let mut at = at % (text.len() + 1);
-            while !text.is_char_boundary(at) {
-                at -= 1;
-            }
-            format!("{}{}{}", &text[..at], FRAGMENTS[fragment], &text[at..])
-        }
-        Mutation::DeleteLine(_) | Mutation::DuplicateLine(_) => text.to_owned(),
-    }
-}
-
-fn mutated(seeds: &'static [&'static str]) -> impl Strategy<Value = String> {
-    (0..seeds.len(), prop::collection::vec(mutation(), 1..=4)).prop_map(move |(seed, edits)| {
-        edits
-            .iter()
-            .fold(seeds[seed].to_owned(), |text, edit| apply(&text, edit))
-    })
+/// One of `seeds` after one to four edits.
+fn mutated(seeds: &[&str]) -> impl Strategy<Value = String> {
+    MUTATOR.mutated(seeds.iter().map(|seed| (*seed).to_owned()).collect())
 }
 
 /// Every error is one line that starts with the file it is about, and names its element and
