@@ -122,24 +122,23 @@ impl fmt::Display for ModelChoice {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use detector_core::collision::CollisionDetector;
 
+    /// Each kind maps to the core's detector of that kind with the given thresholds (how each
+    /// one fires is the core's test).
     #[test]
     fn each_kind_builds_its_detector() {
+        let energy = EnergyThreshold::new(8.0).unwrap();
+        let momentum = MomentumThresholds::new([1.0, 2.0]).unwrap();
         let detector = |kind: DetectorKind| kind.detector(8.0, [1.0, 2.0]).unwrap();
-        let energy = detector(DetectorKind::Energy);
-        let momentum = detector(DetectorKind::Momentum);
-        let combined = detector(DetectorKind::Combined);
-        // Energy alone: |σ| ≥ ρ inclusive, r ignored.
-        assert!(energy.fires(-8.0, &[0.0, 0.0]));
-        assert!(!energy.fires(7.9, &[5.0, 5.0]));
-        // Momentum alone: any joint at or above its own threshold.
-        assert!(momentum.fires(0.0, &[0.0, -2.0]));
-        assert!(!momentum.fires(100.0, &[0.99, 1.99]));
-        // Combined: either.
-        assert!(combined.fires(8.0, &[0.0, 0.0]));
-        assert!(combined.fires(0.0, &[-1.0, 0.0]));
-        assert!(!combined.fires(7.9, &[0.99, 1.99]));
+        assert_eq!(detector(DetectorKind::Energy), Detector::Energy(energy));
+        assert_eq!(
+            detector(DetectorKind::Momentum),
+            Detector::Momentum(momentum)
+        );
+        assert_eq!(
+            detector(DetectorKind::Combined),
+            Detector::Combined(Combined { energy, momentum })
+        );
         assert_eq!(DetectorKind::Combined.to_string(), "combined");
     }
 
