@@ -96,3 +96,65 @@ fn every_form_of_the_puma560_agrees() {
     let robot = dynamics::robots::builtin("puma560").expect("built in");
     every_form_agrees::<6>(&robot, 61, 20);
 }
+
+/// A 3-joint arm (modified DH) whose last link is `last_link` (TOML of `[joint.link]`).
+fn wrist_arm(last_link: &str) -> RobotDescription {
+    let toml = format!(
+        "convention = \"modified\"\ngravity = [0.0, 0.0, -9.81]\n\
+         [[joint]]\nkind = \"revolute\"\na = 0.0\nalpha = 0\nd = 0.3\n\
+         [joint.link]\nmass = 3.0\ncom = [0.02, 0.01, -0.05]\n\
+         inertia = [[0.03, 0.001, 0.002], [0.001, 0.04, 0.003], [0.002, 0.003, 0.02]]\n\
+         [[joint]]\nkind = \"revolute\"\na = 0.0\nalpha = \"-pi/2\"\nd = 0.0\n\
+         [joint.link]\nmass = 2.0\ncom = [0.2, 0.01, 0.02]\n\
+         inertia = [[0.01, 0.002, 0.001], [0.002, 0.05, 0.001], [0.001, 0.001, 0.05]]\n\
+         [[joint]]\nkind = \"revolute\"\na = 0.4\nalpha = \"pi/2\"\nd = 0.1\n\
+         [joint.link]\n{last_link}\n"
+    );
+    RobotDescription::parse("wrist", &toml, "wrist.toml").expect("valid arm")
+}
+
+#[test]
+fn a_rotor_at_the_tip_takes_no_trigonometry_of_its_angle() {
+    // The last link symmetric about its joint's axis (z in modified DH): centre of mass on
+    // the axis, equal transverse moments, no products of inertia.
+    let rotor = wrist_arm(
+        "mass = 1.0\ncom = [0.0, 0.0, 0.05]\ninertia = [[0.004, 0.0, 0.0], [0.0, 0.004, 0.0], [0.0, 0.0, 0.002]]",
+    );
+    // The same link with unequal transverse moments depends on the angle.
+    let unbalanced = wrist_arm(
+        "mass = 1.0\ncom = [0.0, 0.0, 0.05]\ninertia = [[0.004, 0.0, 0.0], [0.0, 0.0041, 0.0], [0.0, 0.0, 0.002]]",
+    );
+    let sin_cos = |robot: &RobotDescription, kind: FunctionKind| {
+        let (symbols, _) = dynamics_gen::derive::joint_symbols(robot);
+        let model = dynamics_gen::recursive::ChainModel::new(robot, &symbols).expect("finite");
+        let p = dynamics_gen::pipeline_within(robot, model, &Budget::UNLIMITED).expect("derivable");
+        let forms = Forms::new(&p.simplifier.symbols, &p.closed, &p.model);
+        let recursive = forms
+            .candidates(kind)
+            .into_iter()
+            .find(|form| form.is_recursive())
+            .expect("a recursive form");
+        forms
+            .build(recursive)
+            .op_count(&p.simplifier.symbols)
+            .sin_cos
+    };
+    for kind in [
+        FunctionKind::MassMatrix,
+        FunctionKind::Nle,
+        FunctionKind::Mcgt,
+    ] {
+        assert_eq!(
+            sin_cos(&unbalanced, kind),
+            2,
+            "{kind}: the angles of joints 2 and 3"
+        );
+        assert_eq!(
+            sin_cos(&rotor, kind),
+            1,
+            "{kind}: the angle of joint 2 only"
+        );
+    }
+    // Leaving the rotation out changes nothing: every form against the generic path.
+    every_form_agrees::<3>(&rotor, 5, 100);
+}

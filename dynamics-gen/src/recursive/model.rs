@@ -199,6 +199,31 @@ impl ChainModel {
         self.joints[i].flipped
     }
 
+    /// Whether joint i is the last joint, revolute about a coordinate axis e_k, and its link a
+    /// rotor about that axis: first moment along e_k and inertia tensor diag(a, a, b) in
+    /// (transverse, transverse, axial) order, both about the body origin (as regrouped) and
+    /// about the centre of mass. Nothing then depends on the joint's angle (the link looks the
+    /// same at every angle and carries no other link), so the tracer leaves out the joint's
+    /// rotation and with it the sine and cosine of its angle: the link's quantities are
+    /// expressed in the joint frame instead of the body frame, which differ by a rotation
+    /// about e_k that leaves the link's inertia and axis unchanged.
+    pub fn is_tip_rotor(&self, i: usize) -> bool {
+        let Some(k) = self.revolute_coordinate_axis(i) else {
+            return false;
+        };
+        if i + 1 != self.dof() {
+            return false;
+        }
+        let joint = &self.joints[i];
+        let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+        // [xx, yy, zz, xy, xz, yz]: the off-diagonal entries are the last three.
+        let axisymmetric = |h: [f64; 3], j: [f64; 6]| {
+            h[a] == 0.0 && h[b] == 0.0 && j[a] == j[b] && j[3..].iter().all(|&x| x == 0.0)
+        };
+        axisymmetric(joint.parameters.first_moment, joint.parameters.rotational)
+            && axisymmetric(joint.com, joint.central)
+    }
+
     /// Whether joint i is revolute about its frame's coordinate axis `k`, for the explicit
     /// forms of [`super::coriolis`].
     pub fn revolute_coordinate_axis(&self, i: usize) -> Option<usize> {
@@ -224,7 +249,8 @@ fn classify(axis: [f64; 3]) -> (JointAxis, bool) {
 }
 
 impl Tracer<'_> {
-    /// Joint i's stages: its placement, then its motion by the traced variable.
+    /// Joint i's stages: its placement, then its motion by the traced variable (none for a
+    /// rotor at the tip, [`ChainModel::is_tip_rotor`]).
     pub(super) fn joint_stages(&mut self, i: usize) -> Vec<Stage> {
         let joint = self.model.joints[i].clone();
         let mut stages: Vec<Stage> = joint
@@ -239,6 +265,9 @@ impl Tracer<'_> {
                 ConstStage::Translate(t) => Stage::Translate(t.map(|x| self.constant(x))),
             })
             .collect();
+        if self.model.is_tip_rotor(i) {
+            return stages;
+        }
         stages.push(match joint.motion {
             JointMotion::Revolute {
                 angle,
