@@ -186,18 +186,38 @@ impl Dag {
     }
 
     /// `x + y` when the two share a term with opposite signs (rule `cancel`:
-    /// `(a + b) − (a + c) = b − c`) and what remains takes no more operations than `x + y`
-    /// itself: one addition at most. Sums are opened down to [`CANCEL_DEPTH`] levels.
+    /// `(a + b) − (a + c) = b − c`) or both hold a constant, and what remains takes no more operations than `x + y`
+    /// itself: one addition at most. Each side's sums are opened down to [`CANCEL_DEPTH`]
+    /// levels, the shallowest openings that cancel winning, so that `a − (a − (b − c))` and
+    /// `a + (b − a)` cancel `a` whole even when `a` is itself a sum.
     fn cancel_common_terms(&mut self, x: Value, y: Value) -> Option<Value> {
         let is_sum = |node| matches!(node, Node::Add(..) | Node::Sub(..));
         if !is_sum(self.node(x.node)) && !is_sum(self.node(y.node)) {
             return None;
         }
+        (1..=2 * CANCEL_DEPTH).find_map(|total| {
+            (total.saturating_sub(CANCEL_DEPTH)..=total.min(CANCEL_DEPTH))
+                .find_map(|depth_x| self.cancel_at_depths(x, y, depth_x, total - depth_x))
+        })
+    }
+
+    /// [`Self::cancel_common_terms`] with the sums of `x` opened `depth_x` levels and those of
+    /// `y` `depth_y` levels.
+    fn cancel_at_depths(
+        &mut self,
+        x: Value,
+        y: Value,
+        depth_x: u32,
+        depth_y: u32,
+    ) -> Option<Value> {
         let mut terms = Vec::new();
-        let mut constant = 0.0;
-        self.signed_terms(x, CANCEL_DEPTH, &mut terms, &mut constant);
-        self.signed_terms(y, CANCEL_DEPTH, &mut terms, &mut constant);
-        let mut cancelled = false;
+        let (mut constant_x, mut constant_y) = (0.0, 0.0);
+        self.signed_terms(x, depth_x, &mut terms, &mut constant_x);
+        self.signed_terms(y, depth_y, &mut terms, &mut constant_y);
+        // Constants on both sides fold into one, which saves an addition as a cancelled
+        // term does.
+        let mut cancelled = constant_x != 0.0 && constant_y != 0.0;
+        let constant = constant_x + constant_y;
         let mut i = 0;
         while i < terms.len() {
             let t: Value = terms[i];
@@ -380,6 +400,31 @@ mod tests {
                 ..dag.mul(x, six)
             }
         );
+    }
+
+    #[test]
+    fn a_sum_cancels_whole_against_its_negation() {
+        let mut dag = Dag::default();
+        let (x, y) = leaves(&mut dag);
+        let z = dag.leaf(Node::Input(Input::Qd(2)));
+        let w = dag.leaf(Node::Input(Input::Qd(3)));
+        let v = dag.leaf(Node::Input(Input::Qd(4)));
+        // a = x + y, itself a sum, and b = (z − w) + v, three terms deep.
+        let a = dag.add(x, y);
+        let z_minus_w = dag.sub(z, w);
+        let b = dag.add(z_minus_w, v);
+        // a − (a − b) = b
+        let a_minus_b = dag.sub(a, b);
+        assert_eq!(dag.sub(a, a_minus_b), b);
+        // a + (b − a) = b
+        let b_minus_a = dag.sub(b, a);
+        assert_eq!(dag.add(a, b_minus_a), b);
+        // (2 + x) − (2 − z) = x + z: the constants fold away.
+        let two = dag.constant(2.0);
+        let two_plus_x = dag.add(two, x);
+        let two_minus_z = dag.sub(two, z);
+        let expected = dag.add(x, z);
+        assert_eq!(dag.sub(two_plus_x, two_minus_z), expected);
     }
 
     #[test]
