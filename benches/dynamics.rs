@@ -33,60 +33,100 @@ fn states<const N: usize>() -> Vec<State<N>> {
         .collect()
 }
 
-/// Times every quantity of `model` under the ids `QUANTITY/label`.
-fn bench_model<const N: usize>(
+/// A quantity timed.
+#[derive(Clone, Copy)]
+enum Quantity {
+    M,
+    C,
+    G,
+    T,
+    Nle,
+    Tau,
+    Beta,
+    Mcgt,
+}
+
+impl Quantity {
+    const ALL: [Quantity; 8] = [
+        Quantity::M,
+        Quantity::C,
+        Quantity::G,
+        Quantity::T,
+        Quantity::Nle,
+        Quantity::Tau,
+        Quantity::Beta,
+        Quantity::Mcgt,
+    ];
+
+    /// The first part of its benchmark ids.
+    fn id(self) -> &'static str {
+        match self {
+            Quantity::M => "M",
+            Quantity::C => "C",
+            Quantity::G => "g",
+            Quantity::T => "T",
+            Quantity::Nle => "nle",
+            Quantity::Tau => "tau",
+            Quantity::Beta => "beta",
+            Quantity::Mcgt => "mcgt",
+        }
+    }
+}
+
+/// Times `quantity` of `model` under the id `quantity/label`.
+fn bench_quantity<const N: usize>(
     group: &mut BenchmarkGroup<'_, WallTime>,
+    quantity: Quantity,
     label: &str,
     model: &impl DynamicsModel<N>,
     states: &[State<N>],
 ) {
-    let state = |i: &mut usize| {
-        *i = (*i + 1) & (STATES - 1);
-        black_box(&states[*i])
-    };
     let mut i = 0;
-    group.bench_function(BenchmarkId::new("M", label), |b| {
-        b.iter(|| model.mass_matrix(&state(&mut i).0))
-    });
-    group.bench_function(BenchmarkId::new("C", label), |b| {
-        b.iter(|| {
-            let (q, qd, _) = state(&mut i);
-            model.coriolis_matrix(q, qd)
-        })
-    });
-    group.bench_function(BenchmarkId::new("g", label), |b| {
-        b.iter(|| model.gravity(&state(&mut i).0))
-    });
-    group.bench_function(BenchmarkId::new("T", label), |b| {
-        b.iter(|| {
-            let (q, qd, _) = state(&mut i);
-            model.kinetic_energy(q, qd)
-        })
-    });
-    group.bench_function(BenchmarkId::new("nle", label), |b| {
-        b.iter(|| {
-            let (q, qd, _) = state(&mut i);
-            model.nle(q, qd)
-        })
-    });
-    group.bench_function(BenchmarkId::new("tau", label), |b| {
-        b.iter(|| {
-            let (q, qd, qdd) = state(&mut i);
-            model.inverse_dynamics(q, qd, qdd)
-        })
-    });
-    group.bench_function(BenchmarkId::new("beta", label), |b| {
-        b.iter(|| {
-            let (q, qd, _) = state(&mut i);
-            model.beta(q, qd)
-        })
-    });
-    group.bench_function(BenchmarkId::new("mcgt", label), |b| {
-        b.iter(|| {
-            let (q, qd, _) = state(&mut i);
-            model.mcgt(q, qd)
-        })
-    });
+    let mut state = || {
+        i = (i + 1) & (STATES - 1);
+        black_box(&states[i])
+    };
+    let id = BenchmarkId::new(quantity.id(), label);
+    match quantity {
+        Quantity::M => group.bench_function(id, |b| b.iter(|| model.mass_matrix(&state().0))),
+        Quantity::C => group.bench_function(id, |b| {
+            b.iter(|| {
+                let (q, qd, _) = state();
+                model.coriolis_matrix(q, qd)
+            })
+        }),
+        Quantity::G => group.bench_function(id, |b| b.iter(|| model.gravity(&state().0))),
+        Quantity::T => group.bench_function(id, |b| {
+            b.iter(|| {
+                let (q, qd, _) = state();
+                model.kinetic_energy(q, qd)
+            })
+        }),
+        Quantity::Nle => group.bench_function(id, |b| {
+            b.iter(|| {
+                let (q, qd, _) = state();
+                model.nle(q, qd)
+            })
+        }),
+        Quantity::Tau => group.bench_function(id, |b| {
+            b.iter(|| {
+                let (q, qd, qdd) = state();
+                model.inverse_dynamics(q, qd, qdd)
+            })
+        }),
+        Quantity::Beta => group.bench_function(id, |b| {
+            b.iter(|| {
+                let (q, qd, _) = state();
+                model.beta(q, qd)
+            })
+        }),
+        Quantity::Mcgt => group.bench_function(id, |b| {
+            b.iter(|| {
+                let (q, qd, _) = state();
+                model.mcgt(q, qd)
+            })
+        }),
+    };
 }
 
 /// The group `name`: the generated model and `NewtonEuler<N>` of the built-in `name`.
@@ -95,8 +135,12 @@ fn bench_arm<const N: usize>(c: &mut Criterion, name: &str, generated: &impl Dyn
     let newton_euler = NewtonEuler::<N>::new(&robot).expect("N joints");
     let states = states::<N>();
     let mut group = c.benchmark_group(name);
-    bench_model(&mut group, "generated", generated, &states);
-    bench_model(&mut group, "newton-euler", &newton_euler, &states);
+    // Each quantity's two models back to back, so that the machine's drift over the minutes
+    // of a run falls on both sides of a ratio alike.
+    for quantity in Quantity::ALL {
+        bench_quantity(&mut group, quantity, "generated", generated, &states);
+        bench_quantity(&mut group, quantity, "newton-euler", &newton_euler, &states);
+    }
     group.finish();
 }
 
