@@ -186,10 +186,10 @@ impl Dag {
     }
 
     /// `x + y` when the two share a term with opposite signs (rule `cancel`:
-    /// `(a + b) − (a + c) = b − c`) or both hold a constant, and what remains takes no more operations than `x + y`
-    /// itself: one addition at most. Each side's sums are opened down to [`CANCEL_DEPTH`]
-    /// levels, the shallowest openings that cancel winning, so that `a − (a − (b − c))` and
-    /// `a + (b − a)` cancel `a` whole even when `a` is itself a sum.
+    /// `(a + b) − (a + c) = b − c`) or both hold a constant, and what remains takes no more
+    /// operations than `x + y` itself: one addition at most. Each side's sums are opened down
+    /// to [`CANCEL_DEPTH`] levels, the shallowest openings that cancel winning, so that
+    /// `a − (a − (b − c))` and `a + (b − a)` cancel `a` whole even when `a` is itself a sum.
     fn cancel_common_terms(&mut self, x: Value, y: Value) -> Option<Value> {
         let is_sum = |node| matches!(node, Node::Add(..) | Node::Sub(..));
         if !is_sum(self.node(x.node)) && !is_sum(self.node(y.node)) {

@@ -118,11 +118,13 @@ fn a_rotor_at_the_tip_takes_no_trigonometry_of_its_angle() {
     // The last link symmetric about its joint's axis (z in modified DH): centre of mass on
     // the axis, equal transverse moments, no products of inertia.
     let rotor = wrist_arm(
-        "mass = 1.0\ncom = [0.0, 0.0, 0.05]\ninertia = [[0.004, 0.0, 0.0], [0.0, 0.004, 0.0], [0.0, 0.0, 0.002]]",
+        "mass = 1.0\ncom = [0.0, 0.0, 0.05]\n\
+         inertia = [[0.004, 0.0, 0.0], [0.0, 0.004, 0.0], [0.0, 0.0, 0.002]]",
     );
     // The same link with unequal transverse moments depends on the angle.
     let unbalanced = wrist_arm(
-        "mass = 1.0\ncom = [0.0, 0.0, 0.05]\ninertia = [[0.004, 0.0, 0.0], [0.0, 0.0041, 0.0], [0.0, 0.0, 0.002]]",
+        "mass = 1.0\ncom = [0.0, 0.0, 0.05]\n\
+         inertia = [[0.004, 0.0, 0.0], [0.0, 0.0041, 0.0], [0.0, 0.0, 0.002]]",
     );
     let sin_cos = |robot: &RobotDescription, kind: FunctionKind| {
         let (symbols, _) = dynamics_gen::derive::joint_symbols(robot);
