@@ -45,6 +45,18 @@ pub fn cholesky_solve<const N: usize>(
     }
 }
 
+/// 1/d_j of the pivot d_j in column j, or the error when it is not positive (a NaN pivot is
+/// not finite, so it is rejected too).
+fn inverse_pivot(j: usize, pivot: f64) -> Result<f64, NotPositiveDefinite> {
+    if !pivot.is_finite() || pivot <= 0.0 {
+        return Err(NotPositiveDefinite {
+            pivot: j,
+            value: pivot,
+        });
+    }
+    Ok(1.0 / pivot)
+}
+
 /// [`cholesky_solve`] left-looking.
 fn left_looking<const N: usize>(
     a: &[[f64; N]; N],
@@ -55,15 +67,7 @@ fn left_looking<const N: usize>(
     let mut scaled = [[0.0; N]; N];
     let mut inverse_d = [0.0; N];
     for j in 0..N {
-        let pivot = a[j][j] - dot_prefix(&l[j], &scaled[j], j);
-        // A NaN pivot is not finite, so it is rejected too.
-        if !pivot.is_finite() || pivot <= 0.0 {
-            return Err(NotPositiveDefinite {
-                pivot: j,
-                value: pivot,
-            });
-        }
-        inverse_d[j] = 1.0 / pivot;
+        inverse_d[j] = inverse_pivot(j, a[j][j] - dot_prefix(&l[j], &scaled[j], j))?;
         for i in j + 1..N {
             scaled[i][j] = a[i][j] - dot_prefix(&l[i], &scaled[j], j);
             l[i][j] = scaled[i][j] * inverse_d[j];
@@ -96,15 +100,7 @@ fn right_looking<const N: usize>(
     let mut w = *a;
     let mut inverse_d = [0.0; N];
     for j in 0..N {
-        let pivot = w[j][j];
-        // A NaN pivot is not finite, so it is rejected too.
-        if !pivot.is_finite() || pivot <= 0.0 {
-            return Err(NotPositiveDefinite {
-                pivot: j,
-                value: pivot,
-            });
-        }
-        inverse_d[j] = 1.0 / pivot;
+        inverse_d[j] = inverse_pivot(j, w[j][j])?;
         for i in j + 1..N {
             let l_ij = w[i][j] * inverse_d[j];
             for k in j + 1..=i {
