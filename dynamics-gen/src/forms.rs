@@ -16,7 +16,7 @@ use std::rc::Rc;
 use crate::function::{Function, FunctionKind, Outputs};
 use crate::ir::{Dag, Input, Node, Value};
 use crate::lower::Lowerer;
-use crate::recursive::{BodyForce, ChainModel, Tracer};
+use crate::recursive::{ChainModel, NewtonEulerForm, Tracer};
 use crate::simplify::Factored;
 use crate::symbolic::Symbols;
 
@@ -128,8 +128,8 @@ pub struct Form {
     momenta: Momenta,
     /// C q̇ + g (and τ) by Newton–Euler rather than from C and g (and M).
     newton_euler: bool,
-    /// How Newton–Euler writes each link's inertial force.
-    body_force: BodyForce,
+    /// How Newton–Euler carries the motions and writes the inertial forces.
+    newton_euler_form: NewtonEulerForm,
     kind: FunctionKind,
 }
 
@@ -180,9 +180,10 @@ impl fmt::Display for Form {
                 m => write!(f, "g − Cᵀq̇ ({}, g {})", momenta(m), gravity(self.gravity)),
             },
             FunctionKind::Nle | FunctionKind::InverseDynamics if self.newton_euler => {
-                f.write_str(match self.body_force {
-                    BodyForce::Spatial => "recursive",
-                    BodyForce::Centroidal => "recursive, forces at the centres of mass",
+                f.write_str(match self.newton_euler_form {
+                    NewtonEulerForm::Spatial => "recursive",
+                    NewtonEulerForm::Centroidal => "recursive, forces at the centres of mass",
+                    NewtonEulerForm::Classical => "recursive, classical accelerations",
                 })
             }
             FunctionKind::Nle => write!(f, "Cq̇ + g (C {c}, g {})", gravity(self.gravity)),
@@ -271,7 +272,7 @@ impl<'a> Forms<'a> {
             potential_closed: c.U.is_some(),
             momenta: Momenta::Recursive,
             newton_euler: false,
-            body_force: BodyForce::Spatial,
+            newton_euler_form: NewtonEulerForm::Spatial,
             kind,
         };
         let mut out = Vec::new();
@@ -354,10 +355,14 @@ impl<'a> Forms<'a> {
                         }
                     }
                 }
-                for body_force in [BodyForce::Spatial, BodyForce::Centroidal] {
+                for newton_euler_form in [
+                    NewtonEulerForm::Spatial,
+                    NewtonEulerForm::Centroidal,
+                    NewtonEulerForm::Classical,
+                ] {
                     out.push(Form {
                         newton_euler: true,
-                        body_force,
+                        newton_euler_form,
                         ..base
                     });
                 }
@@ -618,7 +623,10 @@ impl<'f, 'a> Builder<'f, 'a> {
             }),
             FunctionKind::Nle | FunctionKind::InverseDynamics if form.newton_euler => {
                 let accelerations = form.kind == FunctionKind::InverseDynamics;
-                Outputs::Vector(self.tracer.inverse_dynamics(accelerations, form.body_force))
+                Outputs::Vector(
+                    self.tracer
+                        .inverse_dynamics(accelerations, form.newton_euler_form),
+                )
             }
             FunctionKind::Nle => {
                 let g = self.gravity(form.gravity);

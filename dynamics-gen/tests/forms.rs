@@ -9,6 +9,7 @@ use common::{assert_close, norm, random_chain, states};
 use dynamics::{DynamicsModel, NewtonEuler};
 use dynamics_gen::derive::Budget;
 use dynamics_gen::forms::Forms;
+use dynamics_gen::description::UrdfOptions;
 use dynamics_gen::{FunctionKind, RobotDescription};
 
 const TOL: f64 = 1e-12;
@@ -42,20 +43,34 @@ fn generic<const N: usize>(
     }
 }
 
+/// Every candidate of every function of `robot`, with every closed form whatever the budget
+/// would keep, against the first candidate and the generic path on `count` states.
 fn every_form_agrees<const N: usize>(robot: &RobotDescription, seed: u64, count: usize) {
-    // Every closed form, whatever the budget would keep.
     let (symbols, _) = dynamics_gen::derive::joint_symbols(robot);
     let model = dynamics_gen::recursive::ChainModel::new(robot, &symbols).expect("finite");
     let p = dynamics_gen::pipeline_within(robot, model, &Budget::UNLIMITED).expect("derivable");
+    let forms = Forms::new(&p.simplifier.symbols, &p.closed, &p.model);
+    for kind in FunctionKind::ALL {
+        assert!(
+            forms.candidates(kind).len() >= 2,
+            "{kind}: a closed and a recursive form"
+        );
+    }
+    every_form_of_pipeline_agrees::<N>(robot, &p, seed, count);
+}
+
+/// As [`every_form_agrees`], with the closed forms that pipeline `p` derived.
+fn every_form_of_pipeline_agrees<const N: usize>(
+    robot: &RobotDescription,
+    p: &dynamics_gen::Pipeline,
+    seed: u64,
+    count: usize,
+) {
     let forms = Forms::new(&p.simplifier.symbols, &p.closed, &p.model);
     let reference = NewtonEuler::<N>::new(robot).expect("N joints");
     let symbols = &p.simplifier.symbols;
     for kind in FunctionKind::ALL {
         let candidates = forms.candidates(kind);
-        assert!(
-            candidates.len() >= 2,
-            "{kind}: a closed and a recursive form"
-        );
         let functions: Vec<_> = candidates.iter().map(|&f| (f, forms.build(f))).collect();
         for (q, qd) in states::<N>(robot, seed, count) {
             let qdd: [f64; N] = std::array::from_fn(|i| qd[(i + 1) % N] - 0.5 * qd[i]);
@@ -87,6 +102,72 @@ fn every_form_of_random_chains_agrees() {
     for seed in 0..4 {
         every_form_agrees::<4>(&random_chain(seed, 4), 20 + seed, 50);
     }
+}
+
+#[test]
+fn every_form_of_general_chains_agrees() {
+    // Arbitrary twists and offsets, prismatic joints, full inertia tensors; the closed forms
+    // within the generator's own budget.
+    for seed in 0..2 {
+        let robot = common::random_general_chain(50 + seed, 5);
+        let p = dynamics_gen::pipeline(&robot).expect("derivable");
+        every_form_of_pipeline_agrees::<5>(&robot, &p, 30 + seed, 30);
+    }
+}
+
+/// A URDF arm whose joints turn and slide along axes that are no coordinate axis.
+const TILTED_AXES: &str = r#"<robot name="tilted">
+  <link name="base"/>
+  <link name="upper">
+    <inertial>
+      <origin xyz="0.05 0.02 0.2" rpy="0.1 -0.4 0.3"/>
+      <mass value="3"/>
+      <inertia ixx="0.03" ixy="0.001" ixz="0.002" iyy="0.035" iyz="-0.001" izz="0.01"/>
+    </inertial>
+  </link>
+  <link name="fore">
+    <inertial>
+      <origin xyz="0.15 -0.01 0.03"/>
+      <mass value="2"/>
+      <inertia ixx="0.005" ixy="0.0002" ixz="0" iyy="0.02" iyz="0.0003" izz="0.02"/>
+    </inertial>
+  </link>
+  <link name="slider">
+    <inertial>
+      <origin xyz="0.02 0.01 -0.03"/>
+      <mass value="0.7"/>
+      <inertia ixx="0.002" ixy="0.0001" ixz="0.0001" iyy="0.003" iyz="0" izz="0.0025"/>
+    </inertial>
+  </link>
+  <joint name="shoulder" type="continuous">
+    <parent link="base"/><child link="upper"/>
+    <origin xyz="0 0 0.1" rpy="0 0 0"/>
+    <axis xyz="0 0.6 0.8"/>
+  </joint>
+  <joint name="elbow" type="continuous">
+    <parent link="upper"/><child link="fore"/>
+    <origin xyz="0.02 0 0.4" rpy="1.2 0.3 0"/>
+    <axis xyz="0.48 0 0.64"/>
+  </joint>
+  <joint name="slide" type="prismatic">
+    <parent link="fore"/><child link="slider"/>
+    <origin xyz="0.3 0 0.05" rpy="0 0 0.5"/>
+    <axis xyz="0.6 0 0.8"/>
+    <limit lower="-0.1" upper="0.1" velocity="0.5" effort="20"/>
+  </joint>
+</robot>
+"#;
+
+#[test]
+fn every_form_of_an_arm_with_tilted_axes_agrees() {
+    let robot = RobotDescription::parse_urdf(
+        "tilted",
+        TILTED_AXES,
+        "tilted.urdf",
+        &UrdfOptions::default(),
+    )
+    .expect("valid URDF");
+    every_form_agrees::<3>(&robot, 41, 100);
 }
 
 #[test]

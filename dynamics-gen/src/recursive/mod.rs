@@ -30,7 +30,7 @@ pub mod spatial;
 pub mod stages;
 
 pub use model::{ChainModel, ModelError};
-pub use rnea::BodyForce;
+pub use rnea::NewtonEulerForm;
 
 use crate::ir::{Dag, Input, Node, Value};
 use spatial::{Inertia, Spatial, Sym3};

@@ -3,7 +3,8 @@
 //! same with q̈ = 0 (C q̇ + g), and gravity alone.
 
 use super::Tracer;
-use super::spatial::{Spatial, Sym3, V3};
+use super::spatial::{Inertia, Spatial, Sym3, V3};
+use super::stages::PointMotion;
 use crate::ir::Value;
 
 /// A link's mass, centre of mass c (body coordinates) and inertia I_c about it (body axes).
@@ -17,24 +18,40 @@ pub struct Centroid {
     pub inertia: Sym3,
 }
 
-/// Where each link's inertial force is written: with the spatial inertia about the body
-/// origin, F = I A + V ×* I V, or by the Newton–Euler equations at the centre of mass,
-/// f = m a_c, n = I_c ω̇ + ω × I_c ω + c × f (fewer operations when the tensor about the
-/// centre of mass is sparse).
+/// How Newton–Euler carries the links' motions and writes their inertial forces. Which is
+/// cheapest depends on the chain (how sparse its inertias are), so the generator traces all
+/// three and keeps the one with the fewest operations.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum BodyForce {
-    /// F = I A + V ×* I V about the body origin.
+pub enum NewtonEulerForm {
+    /// Spatial velocities and accelerations, and the force about the body origin,
+    /// F = I A + V ×* I V (Featherstone 2008, §5.3).
     Spatial,
-    /// Newton and Euler at the centre of mass.
+    /// Spatial velocities and accelerations, and the Newton–Euler equations at the centre of
+    /// mass, f = m a_c, n = I_c ω̇ + ω × I_c ω + c × f (fewer operations when the tensor about
+    /// the centre of mass is sparse).
     Centroidal,
+    /// Angular velocities and accelerations and the classical acceleration of each body
+    /// origin, carried without linear velocities (Luh, Walker & Paul 1980; Khalil & Dombre
+    /// 2002, §9.5), and the force about the origin, f = m a + U h, n = J ω̇ + ω × J ω + h × a
+    /// with U h = ω̇ × h + ω × (ω × h).
+    Classical,
 }
 
 impl Tracer<'_> {
-    /// τ by RNEA: forward Vᵢ, Aᵢ = Xᵢ A_{i−1} + sᵢ q̈ᵢ + (Vᵢ × sᵢ) q̇ᵢ with A₀ = (0; −g₀), Fᵢ =
-    /// Iᵢ Aᵢ + Vᵢ ×* Iᵢ Vᵢ; backward τᵢ = sᵢ · Σ_{k≥i} F_k (carried down). Without
-    /// `accelerations` q̈ = 0.
-    pub fn inverse_dynamics(&mut self, accelerations: bool, body_force: BodyForce) -> Vec<Value> {
+    /// τ by RNEA in `form`; without `accelerations` q̈ = 0 (C q̇ + g).
+    pub fn inverse_dynamics(&mut self, accelerations: bool, form: NewtonEulerForm) -> Vec<Value> {
         self.prepare();
+        match form {
+            NewtonEulerForm::Spatial => self.inverse_dynamics_spatial(accelerations, false),
+            NewtonEulerForm::Centroidal => self.inverse_dynamics_spatial(accelerations, true),
+            NewtonEulerForm::Classical => self.inverse_dynamics_classical(accelerations),
+        }
+    }
+
+    /// τ with spatial motions: forward Vᵢ, Aᵢ = Xᵢ A_{i−1} + sᵢ q̈ᵢ + (Vᵢ × sᵢ) q̇ᵢ with
+    /// A₀ = (0; −g₀), Fᵢ = Iᵢ Aᵢ + Vᵢ ×* Iᵢ Vᵢ (`centroidal`: at the centre of mass);
+    /// backward τᵢ = sᵢ · Σ_{k≥i} F_k (carried down).
+    fn inverse_dynamics_spatial(&mut self, accelerations: bool, centroidal: bool) -> Vec<Value> {
         let n = self.dof();
         let (velocities, rates) = self.velocities();
         let zero = self.zero();
@@ -54,21 +71,74 @@ impl Tracer<'_> {
             let qd = self.qd(i);
             let coriolis = self.sscale(qd, rates[i]);
             a = self.sadd(a, coriolis);
-            forces.push(match body_force {
-                BodyForce::Spatial => {
-                    let inertia = self.inertias[i];
-                    let ia = self.iapply(&inertia, a);
-                    let iv = self.iapply(&inertia, velocities[i]);
-                    let gyroscopic = self.fcross(velocities[i], iv);
-                    self.sadd(ia, gyroscopic)
-                }
-                BodyForce::Centroidal => {
-                    let centroid = self.link_centroid(i);
-                    self.centroidal_force(&centroid, velocities[i], a)
-                }
+            forces.push(if centroidal {
+                let centroid = self.link_centroid(i);
+                self.centroidal_force(&centroid, velocities[i], a)
+            } else {
+                let inertia = self.inertias[i];
+                let ia = self.iapply(&inertia, a);
+                let iv = self.iapply(&inertia, velocities[i]);
+                let gyroscopic = self.fcross(velocities[i], iv);
+                self.sadd(ia, gyroscopic)
             });
         }
         self.backward(forces)
+    }
+
+    /// τ with classical accelerations: ωᵢ = ω_p + sᵢ q̇ᵢ,
+    /// ω̇ᵢ = ω̇_p + sᵢ q̈ᵢ + ω_p × sᵢ q̇ᵢ for a revolute joint; aᵢ = a_p + 2 ω_p × sᵢ q̇ᵢ + sᵢ q̈ᵢ
+    /// for a prismatic one, where (ω_p, ω̇_p, a_p) is the parent's motion at the child's origin
+    /// and a₀ = −g₀.
+    fn inverse_dynamics_classical(&mut self, accelerations: bool) -> Vec<Value> {
+        let zero = self.zero();
+        let mut motion = PointMotion {
+            w: [zero; 3],
+            wd: [zero; 3],
+            a: self.model().gravity.map(|g| self.constant(-g)),
+        };
+        let mut forces = Vec::with_capacity(self.dof());
+        for i in 0..self.dof() {
+            let stages = self.stages[i].clone();
+            let carried = self.point_motion_up(&stages, motion);
+            let axis = self.axes[i];
+            let qd = self.qd(i);
+            let relative = self.sscale(qd, axis);
+            // Revolute: ω gains sᵢ q̇ᵢ and ω̇ the rate ω_p × sᵢ q̇ᵢ; prismatic: a gains the
+            // Coriolis 2 ω_p × sᵢ q̇ᵢ. The zero half of the axis contributes nothing.
+            let spin = self.cross(carried.w, relative.ang);
+            let slide = self.cross(carried.w, relative.lin);
+            let coriolis = self.vadd(slide, slide);
+            motion = PointMotion {
+                w: self.vadd(carried.w, relative.ang),
+                wd: self.vadd(carried.wd, spin),
+                a: self.vadd(carried.a, coriolis),
+            };
+            if accelerations {
+                let qdd = self.qdd(i);
+                let joint = self.sscale(qdd, axis);
+                motion.wd = self.vadd(motion.wd, joint.ang);
+                motion.a = self.vadd(motion.a, joint.lin);
+            }
+            let inertia = self.inertias[i];
+            forces.push(self.origin_force(&inertia, motion));
+        }
+        self.backward(forces)
+    }
+
+    /// The force about the body origin for the motion `m` of a body of `inertia`:
+    /// f = m a + U h, n = J ω̇ + ω × J ω + h × a.
+    fn origin_force(&mut self, inertia: &Inertia, m: PointMotion) -> Spatial {
+        let ma = self.vscale(inertia.m, m.a);
+        let uh = self.point_acceleration(&m, inertia.h);
+        let jwd = self.sym_apply(&inertia.j, m.wd);
+        let jw = self.sym_apply(&inertia.j, m.w);
+        let gyroscopic = self.cross(m.w, jw);
+        let ha = self.cross(inertia.h, m.a);
+        let n = self.vadd(jwd, gyroscopic);
+        Spatial {
+            ang: self.vadd(n, ha),
+            lin: self.vadd(ma, uh),
+        }
     }
 
     /// The force about the body origin that gives a body of `centroid` the spatial velocity

@@ -28,7 +28,7 @@ pub enum Stage {
 
 impl Tracer<'_> {
     /// `R v` (`transpose`: `Rᵀ v`) for the rotation of a stage.
-    fn rotate(&mut self, stage: &Stage, v: V3, transpose: bool) -> V3 {
+    pub(super) fn rotate(&mut self, stage: &Stage, v: V3, transpose: bool) -> V3 {
         match *stage {
             Stage::Rotate { k, s, c } => {
                 let s = if transpose { self.neg(s) } else { s };
@@ -182,5 +182,59 @@ impl Tracer<'_> {
             h: self.vadd(i.h, mr),
             j,
         }
+    }
+}
+
+/// A body's angular velocity ω, angular acceleration ω̇ and the classical acceleration a of
+/// its origin (not the spatial one: no linear velocity is needed), in one frame's coordinates.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointMotion {
+    /// ω \[rad/s\].
+    pub w: V3,
+    /// ω̇ \[rad/s²\].
+    pub wd: V3,
+    /// a, the acceleration of the origin \[m/s²\].
+    pub a: V3,
+}
+
+impl Tracer<'_> {
+    /// U r = ω̇ × r + ω × (ω × r) for U = [ω̇]× + ω ωᵀ − |ω|² 1 (Khalil & Dombre 2002, §9.5):
+    /// the acceleration of the point r of a body of motion `m` relative to its origin. Written
+    /// by the entries of U, which the DAG shares between the uses of one body's motion.
+    pub fn point_acceleration(&mut self, m: &PointMotion, r: V3) -> V3 {
+        let (w, wd) = (m.w, m.wd);
+        [0, 1, 2].map(|a| {
+            let (b, c) = ((a + 1) % 3, (a + 2) % 3);
+            // Row a of U: −(ω_b² + ω_c²), ω_a ω_b − ω̇_c, ω_a ω_c + ω̇_b.
+            let (wb2, wc2) = (self.mul(w[b], w[b]), self.mul(w[c], w[c]));
+            let sq = self.add(wb2, wc2);
+            let diagonal = self.neg(sq);
+            let wab = self.mul(w[a], w[b]);
+            let wac = self.mul(w[a], w[c]);
+            let mut row = [diagonal; 3];
+            row[b] = self.sub(wab, wd[c]);
+            row[c] = self.add(wac, wd[b]);
+            self.dot(row, r)
+        })
+    }
+
+    /// The motion of the parent body at the child's origin, in the child's coordinates: a
+    /// rotation turns all three vectors, a translation by r moves to another point of the
+    /// parent body, a + ω̇ × r + ω × (ω × r).
+    pub fn point_motion_up(&mut self, stages: &[Stage], m: PointMotion) -> PointMotion {
+        stages.iter().fold(m, |m, stage| match *stage {
+            Stage::Translate(r) => {
+                let ur = self.point_acceleration(&m, r);
+                PointMotion {
+                    a: self.vadd(m.a, ur),
+                    ..m
+                }
+            }
+            _ => PointMotion {
+                w: self.rotate(stage, m.w, true),
+                wd: self.rotate(stage, m.wd, true),
+                a: self.rotate(stage, m.a, true),
+            },
+        })
     }
 }
