@@ -198,7 +198,7 @@ pub struct PointMotion {
 }
 
 impl Tracer<'_> {
-    /// U r = ω̇ × r + ω × (ω × r) for U = [ω̇]× + ω ωᵀ − |ω|² 1 (Khalil & Dombre 2002, §9.5):
+    /// U r = ω̇ × r + ω × (ω × r) for U = [ω̇]× + ω ωᵀ − |ω|² 1 (Khalil & Dombre 2002, ch. 9):
     /// the acceleration of the point r of a body of motion `m` relative to its origin. Written
     /// by the entries of U, which the DAG shares between the uses of one body's motion.
     pub fn point_acceleration(&mut self, m: &PointMotion, r: V3) -> V3 {
