@@ -32,7 +32,7 @@ pub enum NewtonEulerForm {
     Centroidal,
     /// Angular velocities and accelerations and the classical acceleration of each body
     /// origin, carried without linear velocities (Luh, Walker & Paul 1980; Khalil & Dombre
-    /// 2002, §9.5), and the force about the origin, f = m a + U h, n = J ω̇ + ω × J ω + h × a
+    /// 2002, ch. 9), and the force about the origin, f = m a + U h, n = J ω̇ + ω × J ω + h × a
     /// with U h = ω̇ × h + ω × (ω × h).
     Classical,
 }
