@@ -8,8 +8,8 @@ mod common;
 use common::{assert_close, norm, random_chain, states};
 use dynamics::{DynamicsModel, NewtonEuler};
 use dynamics_gen::derive::Budget;
-use dynamics_gen::forms::Forms;
 use dynamics_gen::description::UrdfOptions;
+use dynamics_gen::forms::Forms;
 use dynamics_gen::{FunctionKind, RobotDescription};
 
 const TOL: f64 = 1e-12;
