@@ -72,8 +72,16 @@ impl Tracer<'_> {
             let coriolis = self.sscale(qd, rates[i]);
             a = self.sadd(a, coriolis);
             forces.push(if centroidal {
+                // The classical acceleration of the origin, a_O = A_lin + ω × v_O.
+                let (w, v) = (velocities[i].ang, velocities[i].lin);
+                let wv = self.cross(w, v);
+                let motion = PointMotion {
+                    w,
+                    wd: a.ang,
+                    a: self.vadd(a.lin, wv),
+                };
                 let centroid = self.link_centroid(i);
-                self.centroidal_force(&centroid, velocities[i], a)
+                self.centroidal_force(&centroid, motion)
             } else {
                 let inertia = self.inertias[i];
                 let ia = self.iapply(&inertia, a);
@@ -141,22 +149,16 @@ impl Tracer<'_> {
         }
     }
 
-    /// The force about the body origin that gives a body of `centroid` the spatial velocity
-    /// `v` = (ω; v_O) and spatial acceleration `a` = (ω̇; a_O): a_c = a_O + ω × v_O + ω̇ × c +
-    /// ω × (ω × c) is the centre of mass's acceleration, f = m a_c, n = I_c ω̇ + ω × I_c ω + c × f.
-    fn centroidal_force(&mut self, centroid: &Centroid, v: Spatial, a: Spatial) -> Spatial {
-        let (w, wd) = (v.ang, a.ang);
-        let origin = self.cross(w, v.lin);
-        let origin = self.vadd(a.lin, origin);
-        let tangential = self.cross(wd, centroid.com);
-        let wc = self.cross(w, centroid.com);
-        let centripetal = self.cross(w, wc);
-        let ac = self.vadd(origin, tangential);
-        let ac = self.vadd(ac, centripetal);
+    /// The force about the body origin that gives a body of `centroid` the motion `m`:
+    /// a_c = a + U c is the centre of mass's acceleration, f = m a_c,
+    /// n = I_c ω̇ + ω × I_c ω + c × f.
+    fn centroidal_force(&mut self, centroid: &Centroid, m: PointMotion) -> Spatial {
+        let uc = self.point_acceleration(&m, centroid.com);
+        let ac = self.vadd(m.a, uc);
         let f = self.vscale(centroid.mass, ac);
-        let iwd = self.sym_apply(&centroid.inertia, wd);
-        let iw = self.sym_apply(&centroid.inertia, w);
-        let gyroscopic = self.cross(w, iw);
+        let iwd = self.sym_apply(&centroid.inertia, m.wd);
+        let iw = self.sym_apply(&centroid.inertia, m.w);
+        let gyroscopic = self.cross(m.w, iw);
         let moment = self.vadd(iwd, gyroscopic);
         let cf = self.cross(centroid.com, f);
         Spatial {
