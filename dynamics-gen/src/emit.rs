@@ -243,15 +243,27 @@ pub fn expand_function(
     }
 
     let n = Literal::usize_unsuffixed(dof);
+    // Where it pays, every computed entry of an output array passes through `opaque`, so that
+    // the vectorizer does not pack the stores (`dynamics::hint` says why); constants stay
+    // visible to the caller.
+    let opaque = function.kind.has_opaque_outputs();
+    let entry = |v: Value| {
+        let value = body.value(v);
+        if opaque && !matches!(function.dag.node(v.node), Node::Const(_)) {
+            quote!(::dynamics::hint::opaque(#value))
+        } else {
+            value
+        }
+    };
     let matrix = |m: &Vec<Vec<Value>>| {
         let rows = m.iter().map(|row| {
-            let entries = row.iter().map(|&v| body.value(v));
+            let entries = row.iter().map(|&v| entry(v));
             quote!([#(#entries),*])
         });
         quote!([#(#rows),*])
     };
     let vector = |v: &Vec<Value>| {
-        let entries = v.iter().map(|&x| body.value(x));
+        let entries = v.iter().map(|&x| entry(x));
         quote!([#(#entries),*])
     };
     let (result, ret) = match &function.outputs {

@@ -118,6 +118,21 @@ impl FunctionKind {
     pub fn takes_acceleration(self) -> bool {
         self == FunctionKind::InverseDynamics
     }
+
+    /// Whether the emitted output entries pass through `dynamics::hint::opaque`, so that LLVM's
+    /// vectorizer does not pack their stores. Measured faster for M and the vectors (most for
+    /// C q̇ + g and τ); C's entries, and `mcgt`'s, did as well or better without it.
+    pub fn has_opaque_outputs(self) -> bool {
+        matches!(
+            self,
+            FunctionKind::MassMatrix
+                | FunctionKind::Gravity
+                | FunctionKind::Momentum
+                | FunctionKind::Beta
+                | FunctionKind::Nle
+                | FunctionKind::InverseDynamics
+        )
+    }
 }
 
 impl fmt::Display for FunctionKind {

@@ -31,13 +31,15 @@ impl ::dynamics::DynamicsModel<3> for Elbow3R {
         let t1 = c3 * 0.5 + 0.2791666666666667;
         [
             [
-                c2 * (c2 * 2.058333333333333 + c23)
-                    + (c23 * (c23 * 0.25416666666666665) + 0.375),
+                ::dynamics::hint::opaque(
+                    c2 * (c2 * 2.058333333333333 + c23)
+                        + (c23 * (c23 * 0.25416666666666665) + 0.375),
+                ),
                 0.0,
                 0.0,
             ],
-            [0.0, c3 + 2.3875, t1],
-            [0.0, t1, 0.2791666666666667],
+            [0.0, ::dynamics::hint::opaque(c3 + 2.3875), ::dynamics::hint::opaque(t1)],
+            [0.0, ::dynamics::hint::opaque(t1), 0.2791666666666667],
         ]
     }
     /// 7 adds, 18 muls, 2 sin_cos; closed.
@@ -64,7 +66,7 @@ impl ::dynamics::DynamicsModel<3> for Elbow3R {
     fn gravity(&self, q: &[f64; 3]) -> [f64; 3] {
         let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2([q[1], q[2]]);
         let t1 = (c2 * c3 - s2 * s3) * 9.81;
-        [0.0, c2 * 49.05 + t1, t1]
+        [0.0, ::dynamics::hint::opaque(c2 * 49.05 + t1), ::dynamics::hint::opaque(t1)]
     }
     /// 9 adds, 15 muls, 2 sin_cos; closed.
     #[inline]
@@ -98,11 +100,13 @@ impl ::dynamics::DynamicsModel<3> for Elbow3R {
         let c23 = c2 * c3 - s2 * s3;
         let t1 = c3 * 0.5 + 0.2791666666666667;
         [
-            qd1
-                * (c2 * (c2 * 2.058333333333333 + c23)
-                    + (c23 * (c23 * 0.25416666666666665) + 0.375)),
-            qd2 * (c3 + 2.3875) + qd3 * t1,
-            qd2 * t1 + qd3 * 0.2791666666666667,
+            ::dynamics::hint::opaque(
+                qd1
+                    * (c2 * (c2 * 2.058333333333333 + c23)
+                        + (c23 * (c23 * 0.25416666666666665) + 0.375)),
+            ),
+            ::dynamics::hint::opaque(qd2 * (c3 + 2.3875) + qd3 * t1),
+            ::dynamics::hint::opaque(qd2 * t1 + qd3 * 0.2791666666666667),
         ]
     }
     /// 10 adds, 20 muls, 2 sin_cos; closed.
@@ -118,9 +122,13 @@ impl ::dynamics::DynamicsModel<3> for Elbow3R {
         let t3 = s3 * 0.5;
         [
             0.0,
-            qd1 * (qd1 * (s2 * (c2 * 2.058333333333333 + c23 * 0.5) + t1))
-                + (c2 * 49.05 + t2),
-            qd2 * (qd2 * t3 + t3 * qd3) + (t2 + qd1 * (qd1 * t1)),
+            ::dynamics::hint::opaque(
+                qd1 * (qd1 * (s2 * (c2 * 2.058333333333333 + c23 * 0.5) + t1))
+                    + (c2 * 49.05 + t2),
+            ),
+            ::dynamics::hint::opaque(
+                qd2 * (qd2 * t3 + t3 * qd3) + (t2 + qd1 * (qd1 * t1)),
+            ),
         ]
     }
     /// 15 adds, 28 muls, 2 sin_cos; Cq̇ + g (C closed, g closed).
@@ -138,9 +146,13 @@ impl ::dynamics::DynamicsModel<3> for Elbow3R {
         let t5 = c23 * 9.81;
         let t6 = s3 * 0.5;
         [
-            -((qd2 * t2 + t1 * qd3) * qd1 + qd2 * t3 + qd3 * t4),
-            c2 * 49.05 + t5 + qd1 * t3 - qd2 * (qd3 * t6) - qd3 * (t6 * (qd2 + qd3)),
-            t5 + qd1 * t4 + qd2 * (qd2 * t6),
+            ::dynamics::hint::opaque(
+                -((qd2 * t2 + t1 * qd3) * qd1 + qd2 * t3 + qd3 * t4),
+            ),
+            ::dynamics::hint::opaque(
+                c2 * 49.05 + t5 + qd1 * t3 - qd2 * (qd3 * t6) - qd3 * (t6 * (qd2 + qd3)),
+            ),
+            ::dynamics::hint::opaque(t5 + qd1 * t4 + qd2 * (qd2 * t6)),
         ]
     }
     /// 25 adds, 36 muls, 2 sin_cos; Mq̈ + Cq̇ + g (M closed, C closed, g closed).
@@ -164,11 +176,17 @@ impl ::dynamics::DynamicsModel<3> for Elbow3R {
         let t8 = s3 * 0.5;
         let t9 = c3 * 0.5 + 0.2791666666666667;
         [
-            -((qd2 * t4 + t3 * qd3) * qd1 + qd2 * t5 + qd3 * t6
-                - (c2 * (t1 + c23) + (c23 * t2 + 0.375)) * qdd1),
-            c2 * 49.05 + t7 + qd1 * t5 - qd2 * (qd3 * t8) - qd3 * (t8 * (qd2 + qd3))
-                + qdd2 * (c3 + 2.3875) + qdd3 * t9,
-            t7 + qd1 * t6 + qd2 * (qd2 * t8) + qdd2 * t9 + qdd3 * 0.2791666666666667,
+            ::dynamics::hint::opaque(
+                -((qd2 * t4 + t3 * qd3) * qd1 + qd2 * t5 + qd3 * t6
+                    - (c2 * (t1 + c23) + (c23 * t2 + 0.375)) * qdd1),
+            ),
+            ::dynamics::hint::opaque(
+                c2 * 49.05 + t7 + qd1 * t5 - qd2 * (qd3 * t8) - qd3 * (t8 * (qd2 + qd3))
+                    + qdd2 * (c3 + 2.3875) + qdd3 * t9,
+            ),
+            ::dynamics::hint::opaque(
+                t7 + qd1 * t6 + qd2 * (qd2 * t8) + qdd2 * t9 + qdd3 * 0.2791666666666667,
+            ),
         ]
     }
     /// 16 adds, 32 muls, 2 sin_cos; M closed, C closed, g closed, T ½q̇ᵀMq̇ (M closed).
