@@ -1,6 +1,6 @@
 //! The closed-form models generated at build time, one per `robots/*.toml`.
 //!
-//! `build.rs` runs [`dynamics_gen::generate`] on every description and writes
+//! `build.rs` runs `dynamics_gen::generate` (a build dependency) on every description and writes
 //! `OUT_DIR/{name}.rs` plus `OUT_DIR/models.rs`, the registry included here: a module per
 //! model (`elbow3r` with [`Elbow3R`]), [`GENERATED_MODELS`] and [`visit_generated`], which
 //! hands the model of a given name to a [`ModelVisitor`]. To read the generated source, build
