@@ -121,7 +121,7 @@ impl FunctionKind {
 
     /// Whether the emitted output entries pass through `dynamics::hint::opaque`, so that LLVM's
     /// vectorizer does not pack their stores. Measured faster for M and the vectors (most for
-    /// C q̇ + g and τ); C's entries, and `mcgt`'s, did as well or better without it.
+    /// C q̇ + g and τ); for C and `mcgt` it did not pay across the two industrial arms.
     pub fn has_opaque_outputs(self) -> bool {
         matches!(
             self,
