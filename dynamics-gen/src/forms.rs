@@ -184,6 +184,9 @@ impl fmt::Display for Form {
                     NewtonEulerForm::Spatial => "recursive",
                     NewtonEulerForm::Centroidal => "recursive, forces at the centres of mass",
                     NewtonEulerForm::Classical => "recursive, classical accelerations",
+                    NewtonEulerForm::ClassicalMomentsFromU => {
+                        "recursive, classical accelerations, moments from U"
+                    }
                 })
             }
             FunctionKind::Nle => write!(f, "Cq̇ + g (C {c}, g {})", gravity(self.gravity)),
@@ -359,6 +362,7 @@ impl<'a> Forms<'a> {
                     NewtonEulerForm::Spatial,
                     NewtonEulerForm::Centroidal,
                     NewtonEulerForm::Classical,
+                    NewtonEulerForm::ClassicalMomentsFromU,
                 ] {
                     out.push(Form {
                         newton_euler: true,

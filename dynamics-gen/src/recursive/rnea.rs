@@ -35,6 +35,13 @@ pub enum NewtonEulerForm {
     /// 2002, ch. 9), and the force about the origin, f = m a + U h, n = J ω̇ + ω × J ω + h × a
     /// with U h = ω̇ × h + ω × (ω × h).
     Classical,
+    /// As [`Self::Classical`], and each link whose inertia about its origin has a product of
+    /// inertia writes J ω̇ + ω × J ω from the entries of U that U h already computes,
+    /// vex(U K − (U K)ᵀ) with K = ½ tr(J) 1 − J: 30 operations instead of 42 for a full
+    /// tensor. Which links take it is a rule, not a search: on the PUMA 560 and `panda7` it
+    /// gives the fewest operations of all 2ⁿ per-link choices; where it does not pay (a SCARA),
+    /// the plain form is the cheaper candidate.
+    ClassicalMomentsFromU,
 }
 
 impl Tracer<'_> {
@@ -44,7 +51,10 @@ impl Tracer<'_> {
         match form {
             NewtonEulerForm::Spatial => self.inverse_dynamics_spatial(accelerations, false),
             NewtonEulerForm::Centroidal => self.inverse_dynamics_spatial(accelerations, true),
-            NewtonEulerForm::Classical => self.inverse_dynamics_classical(accelerations),
+            NewtonEulerForm::Classical => self.inverse_dynamics_classical(accelerations, false),
+            NewtonEulerForm::ClassicalMomentsFromU => {
+                self.inverse_dynamics_classical(accelerations, true)
+            }
         }
     }
 
@@ -97,7 +107,11 @@ impl Tracer<'_> {
     /// ω̇ᵢ = ω̇_p + sᵢ q̈ᵢ + ω_p × sᵢ q̇ᵢ for a revolute joint; aᵢ = a_p + 2 ω_p × sᵢ q̇ᵢ + sᵢ q̈ᵢ
     /// for a prismatic one, where (ω_p, ω̇_p, a_p) is the parent's motion at the child's origin
     /// and a₀ = −g₀.
-    fn inverse_dynamics_classical(&mut self, accelerations: bool) -> Vec<Value> {
+    fn inverse_dynamics_classical(
+        &mut self,
+        accelerations: bool,
+        moments_from_u: bool,
+    ) -> Vec<Value> {
         let zero = self.zero();
         let mut motion = PointMotion {
             w: [zero; 3],
@@ -128,25 +142,79 @@ impl Tracer<'_> {
                 motion.a = self.vadd(motion.a, joint.lin);
             }
             let inertia = self.inertias[i];
-            forces.push(self.origin_force(&inertia, motion));
+            forces.push(self.origin_force(&inertia, motion, moments_from_u));
         }
         self.backward(forces)
     }
 
     /// The force about the body origin for the motion `m` of a body of `inertia`:
-    /// f = m a + U h, n = J ω̇ + ω × J ω + h × a.
-    fn origin_force(&mut self, inertia: &Inertia, m: PointMotion) -> Spatial {
+    /// f = m a + U h, n = J ω̇ + ω × J ω + h × a; with `moments_from_u`, J ω̇ + ω × J ω of a body
+    /// with products of inertia from the entries of U ([`Self::moment_of_accelerations`]).
+    fn origin_force(&mut self, inertia: &Inertia, m: PointMotion, moments_from_u: bool) -> Spatial {
         let ma = self.vscale(inertia.m, m.a);
-        let uh = self.point_acceleration(&m, inertia.h);
-        let jwd = self.sym_apply(&inertia.j, m.wd);
-        let jw = self.sym_apply(&inertia.j, m.w);
-        let gyroscopic = self.cross(m.w, jw);
+        let u = self.acceleration_matrix(&m);
+        let uh = u.map(|row| self.dot(row, inertia.h));
+        let n = if moments_from_u && has_products(self.dag(), &inertia.j) {
+            self.moment_of_accelerations(&inertia.j, m.w, &u)
+        } else {
+            let jwd = self.sym_apply(&inertia.j, m.wd);
+            let jw = self.sym_apply(&inertia.j, m.w);
+            let gyroscopic = self.cross(m.w, jw);
+            self.vadd(jwd, gyroscopic)
+        };
         let ha = self.cross(inertia.h, m.a);
-        let n = self.vadd(jwd, gyroscopic);
         Spatial {
             ang: self.vadd(n, ha),
             lin: self.vadd(ma, uh),
         }
+    }
+
+    /// J ω̇ + ω × J ω = Σ m r × U r, written as vex(U K − (U K)ᵀ) with K = Σ m r rᵀ =
+    /// ½ tr(J) 1 − J (Khalil & Dombre 2002, ch. 9): it reuses the entries of U that U h already
+    /// needs, and −|ω|² 1 drops out, so component a is
+    /// U_ca K_ab − U_ba K_ac + U_cb K_bb − U_bc K_cc + (ω_c² − ω_b²) K_bc, (a, b, c) cyclic.
+    fn moment_of_accelerations(&mut self, j: &Sym3, w: V3, u: &[V3; 3]) -> V3 {
+        let half = self.constant(0.5);
+        let trace = {
+            let xy = self.add(j.get(0, 0), j.get(1, 1));
+            let t = self.add(xy, j.get(2, 2));
+            self.mul(half, t)
+        };
+        let k = |tr: &mut Self, a: usize, b: usize| {
+            if a == b {
+                tr.sub(trace, j.get(a, a))
+            } else {
+                tr.neg(j.get(a, b))
+            }
+        };
+        [0, 1, 2].map(|a| {
+            let (b, c) = ((a + 1) % 3, (a + 2) % 3);
+            let (kab, kac, kbb, kcc, kbc) = (
+                k(self, a, b),
+                k(self, a, c),
+                k(self, b, b),
+                k(self, c, c),
+                k(self, b, c),
+            );
+            // U_cc − U_bb = ω_c² − ω_b², from the squares U's diagonal is made of.
+            let (wc2, wb2) = (self.mul(w[c], w[c]), self.mul(w[b], w[b]));
+            let ucc_ubb = self.sub(wc2, wb2);
+            let terms = [
+                (u[c][a], kab, false),
+                (u[b][a], kac, true),
+                (u[c][b], kbb, false),
+                (u[b][c], kcc, true),
+                (ucc_ubb, kbc, false),
+            ];
+            terms.iter().fold(self.zero(), |acc, &(x, y, minus)| {
+                let p = self.mul(x, y);
+                if minus {
+                    self.sub(acc, p)
+                } else {
+                    self.add(acc, p)
+                }
+            })
+        })
     }
 
     /// The force about the body origin that gives a body of `centroid` the motion `m`:
@@ -222,4 +290,11 @@ impl Tracer<'_> {
         }
         tau
     }
+}
+
+/// Whether the symmetric `j` has a product of inertia that is not exactly zero.
+fn has_products(dag: &mut crate::ir::Dag, j: &Sym3) -> bool {
+    [(0, 1), (0, 2), (1, 2)]
+        .iter()
+        .any(|&(a, b)| dag.value(j.get(a, b)) != Some(0.0))
 }

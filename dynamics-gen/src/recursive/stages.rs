@@ -198,10 +198,10 @@ pub struct PointMotion {
 }
 
 impl Tracer<'_> {
-    /// U r = ω̇ × r + ω × (ω × r) for U = [ω̇]× + ω ωᵀ − |ω|² 1 (Khalil & Dombre 2002, ch. 9):
-    /// the acceleration of the point r of a body of motion `m` relative to its origin. Written
-    /// by the entries of U, which the DAG shares between the uses of one body's motion.
-    pub fn point_acceleration(&mut self, m: &PointMotion, r: V3) -> V3 {
+    /// U = [ω̇]× + ω ωᵀ − |ω|² 1 (Khalil & Dombre 2002, ch. 9), by rows: U r = ω̇ × r + ω × (ω × r)
+    /// is the acceleration of the point r of a body of motion `m` relative to its origin. The
+    /// DAG shares the entries between the uses of one body's motion.
+    pub fn acceleration_matrix(&mut self, m: &PointMotion) -> [V3; 3] {
         let (w, wd) = (m.w, m.wd);
         [0, 1, 2].map(|a| {
             let (b, c) = ((a + 1) % 3, (a + 2) % 3);
@@ -214,8 +214,15 @@ impl Tracer<'_> {
             let mut row = [diagonal; 3];
             row[b] = self.sub(wab, wd[c]);
             row[c] = self.add(wac, wd[b]);
-            self.dot(row, r)
+            row
         })
+    }
+
+    /// U r ([`Self::acceleration_matrix`]): the acceleration of the point r of a body of
+    /// motion `m` relative to its origin.
+    pub fn point_acceleration(&mut self, m: &PointMotion, r: V3) -> V3 {
+        let u = self.acceleration_matrix(m);
+        u.map(|row| self.dot(row, r))
     }
 
     /// The motion of the parent body at the child's origin, in the child's coordinates: a
