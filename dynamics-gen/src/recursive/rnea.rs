@@ -20,7 +20,7 @@ pub struct Centroid {
 
 /// How Newton–Euler carries the links' motions and writes their inertial forces. Which is
 /// cheapest depends on the chain (how sparse its inertias are), so the generator traces all
-/// three and keeps the one with the fewest operations.
+/// four and keeps the one with the fewest operations.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum NewtonEulerForm {
     /// Spatial velocities and accelerations, and the force about the body origin,
