@@ -5,7 +5,7 @@
 use super::Tracer;
 use super::spatial::{Inertia, Spatial, Sym3, V3};
 use super::stages::PointMotion;
-use crate::ir::Value;
+use crate::ir::{Dag, Value};
 
 /// A link's mass, centre of mass c (body coordinates) and inertia I_c about it (body axes).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -169,10 +169,11 @@ impl Tracer<'_> {
         }
     }
 
-    /// J ω̇ + ω × J ω = Σ m r × U r, written as vex(U K − (U K)ᵀ) with K = Σ m r rᵀ =
-    /// ½ tr(J) 1 − J (Khalil & Dombre 2002, ch. 9): it reuses the entries of U that U h already
-    /// needs, and −|ω|² 1 drops out, so component a is
-    /// U_ca K_ab − U_ba K_ac + U_cb K_bb − U_bc K_cc + (ω_c² − ω_b²) K_bc, (a, b, c) cyclic.
+    /// J ω̇ + ω × J ω = Σ m r × U r over the body's points, which is vex(U K − (U K)ᵀ) with
+    /// the second moment K = Σ m r rᵀ = ½ tr(J) 1 − J (since r × y = vex(y rᵀ − r yᵀ)). It
+    /// reuses the entries of U that U h already needs, and the −|ω|² 1 of U drops out against
+    /// the symmetric K, so component a, with (a, b, c) cyclic, is
+    /// U_ca K_ab − U_ba K_ac + U_cb K_bb − U_bc K_cc + (ω_c² − ω_b²) K_bc.
     fn moment_of_accelerations(&mut self, j: &Sym3, w: V3, u: &[V3; 3]) -> V3 {
         let half = self.constant(0.5);
         let trace = {
@@ -293,8 +294,81 @@ impl Tracer<'_> {
 }
 
 /// Whether the symmetric `j` has a product of inertia that is not exactly zero.
-fn has_products(dag: &mut crate::ir::Dag, j: &Sym3) -> bool {
+fn has_products(dag: &Dag, j: &Sym3) -> bool {
     [(0, 1), (0, 2), (1, 2)]
         .iter()
         .any(|&(a, b)| dag.value(j.get(a, b)) != Some(0.0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::ChainModel;
+    use super::*;
+    use crate::description::RobotDescription;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    }
+
+    #[test]
+    fn moments_from_u_are_j_omega_dot_plus_omega_cross_j_omega() {
+        // Any chain gives a tracer; on constants every traced operation folds to a number.
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../dynamics/robots/elbow3r.toml"
+        );
+        let robot = RobotDescription::load(path).expect("the Table 1 arm loads");
+        let (symbols, _) = crate::derive::joint_symbols(&robot);
+        let model = ChainModel::new(&robot, &symbols).expect("a finite chain");
+        let mut tracer = Tracer::new(&model);
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        for _ in 0..1000 {
+            let mut vector = || [0; 3].map(|_| rng.random_range(-5.0..5.0));
+            let (w, wd) = (vector(), vector());
+            // A symmetric tensor, products of inertia included (physical or not: the
+            // identity is algebraic).
+            let entries: [f64; 6] = std::array::from_fn(|_| rng.random_range(-2.0..2.0));
+            let j = |a: usize, b: usize| {
+                let index = match (a.min(b), a.max(b)) {
+                    (0, 0) => 0,
+                    (1, 1) => 1,
+                    (2, 2) => 2,
+                    (0, 1) => 3,
+                    (0, 2) => 4,
+                    _ => 5,
+                };
+                entries[index]
+            };
+            let apply =
+                |v: [f64; 3]| [0, 1, 2].map(|a| (0..3).map(|b| j(a, b) * v[b]).sum::<f64>());
+            let jw = apply(w);
+            let gyroscopic = cross(w, jw);
+            let expected: [f64; 3] = std::array::from_fn(|a| apply(wd)[a] + gyroscopic[a]);
+
+            let traced = |t: &mut Tracer, v: [f64; 3]| v.map(|x| t.constant(x));
+            let motion = PointMotion {
+                w: traced(&mut tracer, w),
+                wd: traced(&mut tracer, wd),
+                a: traced(&mut tracer, [0.0; 3]),
+            };
+            let tensor = Sym3(entries.map(|x| tracer.constant(x)));
+            let u = tracer.acceleration_matrix(&motion);
+            let moment = tracer.moment_of_accelerations(&tensor, motion.w, &u);
+            let scale = expected.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+            for a in 0..3 {
+                let got = tracer.dag().value(moment[a]).expect("constants fold");
+                assert!(
+                    (got - expected[a]).abs() <= 1e-12 * scale,
+                    "component {a}: {got} against {}",
+                    expected[a]
+                );
+            }
+        }
+    }
 }
