@@ -131,40 +131,22 @@ impl Tracer<'_> {
                 let vf = self.cross(v, f_y);
                 let mut upa = [zero; 3];
                 let mut uma = [zero; 3];
-                let sum = |tr: &mut Self, terms: &[(Value, Value, bool)]| {
-                    terms.iter().fold(tr.zero(), |acc, &(x, y, minus)| {
-                        let p = tr.mul(x, y);
-                        if minus {
-                            tr.sub(acc, p)
-                        } else {
-                            tr.add(acc, p)
-                        }
-                    })
-                };
-                upa[a] = sum(
-                    self,
-                    &[
-                        (hsp, w[b], false),
-                        (jm.get(b, k), w[k], true),
-                        (jm.get(a, b), w[a], true),
-                    ],
-                );
-                upa[b] = sum(
-                    self,
-                    &[
-                        (hsm, w[a], false),
-                        (jm.get(a, k), w[k], false),
-                        (jm.get(a, b), w[b], false),
-                    ],
-                );
-                let x = sum(self, &[(jm.get(a, b), w[a], false), (hsm, w[b], true)]);
+                upa[a] = self.signed_products(&[
+                    (hsp, w[b], false),
+                    (jm.get(b, k), w[k], true),
+                    (jm.get(a, b), w[a], true),
+                ]);
+                upa[b] = self.signed_products(&[
+                    (hsm, w[a], false),
+                    (jm.get(a, k), w[k], false),
+                    (jm.get(a, b), w[b], false),
+                ]);
+                let x = self.signed_products(&[(jm.get(a, b), w[a], false), (hsm, w[b], true)]);
                 uma[a] = self.add(x, vf[a]);
-                let x = sum(self, &[(hsp, w[a], true), (jm.get(a, b), w[b], true)]);
+                let x = self.signed_products(&[(hsp, w[a], true), (jm.get(a, b), w[b], true)]);
                 uma[b] = self.add(x, vf[b]);
-                let x = sum(
-                    self,
-                    &[(w[a], jm.get(b, k), false), (w[b], jm.get(a, k), true)],
-                );
+                let x = self
+                    .signed_products(&[(w[a], jm.get(b, k), false), (w[b], jm.get(a, k), true)]);
                 uma[k] = self.add(x, vf[k]);
                 let up = Spatial {
                     ang: upa,

@@ -200,21 +200,13 @@ impl Tracer<'_> {
             // U_cc − U_bb = ω_c² − ω_b², from the squares U's diagonal is made of.
             let (wc2, wb2) = (self.mul(w[c], w[c]), self.mul(w[b], w[b]));
             let ucc_ubb = self.sub(wc2, wb2);
-            let terms = [
+            self.signed_products(&[
                 (u[c][a], kab, false),
                 (u[b][a], kac, true),
                 (u[c][b], kbb, false),
                 (u[b][c], kcc, true),
                 (ucc_ubb, kbc, false),
-            ];
-            terms.iter().fold(self.zero(), |acc, &(x, y, minus)| {
-                let p = self.mul(x, y);
-                if minus {
-                    self.sub(acc, p)
-                } else {
-                    self.add(acc, p)
-                }
-            })
+            ])
         })
     }
 
@@ -334,19 +326,12 @@ mod tests {
             // A symmetric tensor, products of inertia included (physical or not: the
             // identity is algebraic).
             let entries: [f64; 6] = std::array::from_fn(|_| rng.random_range(-2.0..2.0));
-            let j = |a: usize, b: usize| {
-                let index = match (a.min(b), a.max(b)) {
-                    (0, 0) => 0,
-                    (1, 1) => 1,
-                    (2, 2) => 2,
-                    (0, 1) => 3,
-                    (0, 2) => 4,
-                    _ => 5,
-                };
-                entries[index]
-            };
+            let tensor = Sym3(entries.map(|x| tracer.constant(x)));
+            let j: [[f64; 3]; 3] = std::array::from_fn(|a| {
+                std::array::from_fn(|b| tracer.dag().value(tensor.get(a, b)).expect("a constant"))
+            });
             let apply =
-                |v: [f64; 3]| [0, 1, 2].map(|a| (0..3).map(|b| j(a, b) * v[b]).sum::<f64>());
+                |v: [f64; 3]| [0, 1, 2].map(|a| (0..3).map(|b| j[a][b] * v[b]).sum::<f64>());
             let jw = apply(w);
             let gyroscopic = cross(w, jw);
             let expected: [f64; 3] = std::array::from_fn(|a| apply(wd)[a] + gyroscopic[a]);
@@ -357,7 +342,6 @@ mod tests {
                 wd: traced(&mut tracer, wd),
                 a: traced(&mut tracer, [0.0; 3]),
             };
-            let tensor = Sym3(entries.map(|x| tracer.constant(x)));
             let u = tracer.acceleration_matrix(&motion);
             let moment = tracer.moment_of_accelerations(&tensor, motion.w, &u);
             let scale = expected.iter().fold(1.0f64, |m, x| m.max(x.abs()));

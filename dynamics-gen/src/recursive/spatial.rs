@@ -68,6 +68,18 @@ impl Tracer<'_> {
         a.map(|x| self.mul(k, x))
     }
 
+    /// `Σ ±xᵢ yᵢ` over `terms` `(xᵢ, yᵢ, minus)`, added in order.
+    pub fn signed_products(&mut self, terms: &[(Value, Value, bool)]) -> Value {
+        terms.iter().fold(self.zero(), |acc, &(x, y, minus)| {
+            let p = self.mul(x, y);
+            if minus {
+                self.sub(acc, p)
+            } else {
+                self.add(acc, p)
+            }
+        })
+    }
+
     /// `a · b`.
     pub fn dot(&mut self, a: V3, b: V3) -> Value {
         let (x, y, z) = (
