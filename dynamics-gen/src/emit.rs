@@ -8,8 +8,11 @@
 //!
 //! In a function body, sines and cosines come first (`let (s2, c2) = sin_cos(q[1]);`), then
 //! the velocities, then every value used more than once as `let tK = …;` in dependency order;
-//! a value used once is written inline where it is used. Parentheses follow the evaluation
-//! order exactly (floating-point addition is not associative).
+//! a value used once is written inline where it is used. Where [`crate::lanes`] found pairs
+//! of operations that pay, each pair is one `let pK = …;` of `dynamics::lanes::F64x2` values,
+//! read back as `pK.lo()` and `pK.hi()`. Parentheses follow the evaluation order exactly
+//! (floating-point addition is not associative), so the emitted code computes the program bit
+//! for bit.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -19,6 +22,7 @@ use quote::{format_ident, quote};
 
 use crate::function::{Function, OpCount, Outputs};
 use crate::ir::{Input, Node, NodeId, Value};
+use crate::lanes::{LaneOp, LanePlan, Unit};
 use crate::symbolic::{AngleKind, Symbols};
 
 /// Everything the emitter needs to know about one model.
@@ -52,6 +56,8 @@ enum Prec {
 struct Body<'a> {
     function: &'a Function,
     names: BTreeMap<NodeId, TokenStream>,
+    /// The nodes computed in a pair: its number and whether in the high lane.
+    lanes: BTreeMap<NodeId, (usize, bool)>,
 }
 
 impl Body<'_> {
@@ -128,6 +134,7 @@ pub fn expand_function(
     let mut body = Body {
         function,
         names: BTreeMap::new(),
+        lanes: BTreeMap::new(),
     };
     let mut statements = Vec::new();
     let mut uses_q = false;
@@ -222,9 +229,56 @@ pub fn expand_function(
         statements.push(quote!(let #ident = #source;));
         body.names.insert(id, quote!(#ident));
     }
-    // Shared values.
+    // Shared values, and the pairs computed as two lanes (`crate::lanes`).
+    let plan = LanePlan::new(function, &live);
     let mut temp = 0usize;
-    for &id in &live {
+    for unit in &plan.order {
+        let id = match *unit {
+            Unit::Scalar(id) => id,
+            Unit::Pair(k) => {
+                let pair = &plan.pairs[k];
+                let operand = |[lo, hi]: [NodeId; 2], negate_high: bool| {
+                    if lo == hi && !negate_high {
+                        let x = body.operand(lo, Prec::Sum);
+                        return quote!(::dynamics::lanes::F64x2::splat(#x));
+                    }
+                    if let (Some(a), Some(b)) = (body.lanes.get(&lo), body.lanes.get(&hi))
+                        && a.0 == b.0
+                        && !a.1
+                        && b.1
+                    {
+                        let ident = format_ident!("p{}", a.0);
+                        return if negate_high {
+                            quote!(#ident.negate_high())
+                        } else {
+                            quote!(#ident)
+                        };
+                    }
+                    let x = body.operand(lo, Prec::Sum);
+                    let y = if negate_high {
+                        let y = body.operand(hi, Prec::Atom);
+                        quote!(-#y)
+                    } else {
+                        body.operand(hi, Prec::Sum)
+                    };
+                    quote!(::dynamics::lanes::F64x2::new(#x, #y))
+                };
+                let a = operand(pair.operands[0], false);
+                let b = operand(pair.operands[1], pair.negate_high);
+                let definition = match pair.op {
+                    LaneOp::Add => quote!(#a + #b),
+                    LaneOp::Sub => quote!(#a - #b),
+                    LaneOp::Mul => quote!(#a * #b),
+                };
+                let ident = format_ident!("p{}", k + 1);
+                statements.push(quote!(let #ident = #definition;));
+                body.names.insert(pair.nodes[0], quote!(#ident.lo()));
+                body.names.insert(pair.nodes[1], quote!(#ident.hi()));
+                body.lanes.insert(pair.nodes[0], (k + 1, false));
+                body.lanes.insert(pair.nodes[1], (k + 1, true));
+                continue;
+            }
+        };
         let node = function.dag.node(id);
         let shared = uses.get(&id).copied().unwrap_or(0) > 1;
         if !shared || matches!(node, Node::Const(_) | Node::Input(_) | Node::Trig { .. }) {
@@ -301,7 +355,12 @@ pub fn expand_function(
     } else {
         quote!(&self, #q: &[f64; #n])
     };
-    let doc = format!(" {op_count}; {form}.");
+    let doc = if plan.pairs.is_empty() {
+        format!(" {op_count}; {form}.")
+    } else {
+        let pairs = plan.pairs.len();
+        format!(" {op_count}; {form}; {pairs} pairs of them in two SIMD lanes.")
+    };
     quote! {
         #[doc = #doc]
         #[inline]

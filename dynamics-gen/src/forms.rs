@@ -667,11 +667,13 @@ impl<'f, 'a> Builder<'f, 'a> {
             }
         };
         let labels = self.lowerer.labels();
+        let lanes = self.tracer.lane_pairs();
         Function {
             kind: form.kind,
             dag: self.tracer.into_dag(),
             outputs,
             labels,
+            lanes,
         }
     }
 }

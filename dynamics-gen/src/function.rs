@@ -180,6 +180,9 @@ pub struct Function {
     pub outputs: Outputs,
     /// Names of nodes that stand for a variable (`s23`, `c23`), by node.
     pub labels: std::collections::BTreeMap<NodeId, String>,
+    /// Pairs of nodes computed by the same operations, which the emitter may write as one
+    /// two-lane value ([`crate::recursive::Tracer::lane_pairs`]).
+    pub lanes: Vec<(NodeId, NodeId)>,
 }
 
 impl Function {
@@ -225,6 +228,19 @@ impl Function {
     /// Runs the program in `f64` (with `std`'s `sin_cos`): exactly the operations that are
     /// emitted, for checking the lowering against other models.
     pub fn eval(&self, symbols: &Symbols, q: &[f64], qd: &[f64], qdd: &[f64]) -> Vec<f64> {
+        self.eval_with(symbols, q, qd, qdd, f64::sin_cos)
+    }
+
+    /// As [`Function::eval`], with the sines and cosines of `sin_cos`: with the one the
+    /// emitted code calls, the results are those of the emitted code, bit for bit.
+    pub fn eval_with(
+        &self,
+        symbols: &Symbols,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        sin_cos: impl Fn(f64) -> (f64, f64),
+    ) -> Vec<f64> {
         let mut values = vec![0.0; self.dag.len()];
         for id in self.live() {
             let v = |n: NodeId| values[n as usize];
@@ -234,7 +250,7 @@ impl Function {
                 Node::Input(Input::Qd(i)) => qd[i],
                 Node::Input(Input::Qdd(i)) => qdd[i],
                 Node::Trig { angle, cos } => {
-                    let (s, c) = joint_angle_value(symbols, angle, q).sin_cos();
+                    let (s, c) = sin_cos(joint_angle_value(symbols, angle, q));
                     if cos { c } else { s }
                 }
                 Node::Add(a, b) => v(a) + v(b),

@@ -106,6 +106,8 @@ mod generate;
 #[cfg(feature = "codegen")]
 pub mod ir;
 #[cfg(feature = "codegen")]
+pub mod lanes;
+#[cfg(feature = "codegen")]
 pub mod lower;
 #[cfg(feature = "codegen")]
 pub mod recursive;

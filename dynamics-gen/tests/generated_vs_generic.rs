@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::{Interpreted, compare_models, random_chain, states};
+use common::{Interpreted, all_outputs, compare_models, random_chain, states};
 use dynamics::generated::{Panda7, Panda7Urdf, Planar2R, Puma560, Scara};
 use dynamics::{DynamicsModel, Elbow3R, NewtonEuler};
 use dynamics_gen::RobotDescription;
@@ -290,6 +290,46 @@ fn compiled_panda7_and_its_urdf_match_newton_euler_on_10000_states_and_pinocchio
         &Panda7Urdf,
         &common::pinocchio::reference("panda7_urdf.json"),
     );
+}
+
+/// The compiled model computes its programs bit for bit: every output of every function
+/// equals the interpreter's, run with the sines and cosines the emitted code calls. States
+/// with an angle within 10⁻³ of a multiple of π/2 are left out: there `sin_cos4` may reduce
+/// all four of its angles more precisely than `sin_cos` reduces one (both within 1 ulp).
+fn computes_its_programs_bit_for_bit<const N: usize>(name: &str, compiled: &impl DynamicsModel<N>) {
+    let robot = builtin(name);
+    let interpreted = Interpreted::<N>::with_sin_cos(&robot, dynamics::trig::sin_cos);
+    let quarter = std::f64::consts::FRAC_PI_2;
+    let mut checked = 0;
+    for (q, qd) in states::<N>(&robot, 80, 300) {
+        let near_quarter = |a: f64| (a / quarter - (a / quarter).round()).abs() * quarter < 1e-3;
+        if interpreted.angles(&q).into_iter().any(near_quarter) {
+            continue;
+        }
+        let (got, want) = (
+            all_outputs(compiled, &q, &qd),
+            all_outputs(&interpreted, &q, &qd),
+        );
+        for (k, (x, y)) in got.iter().zip(&want).enumerate() {
+            assert_eq!(
+                x.to_bits(),
+                y.to_bits(),
+                "{name}: output {k} at q = {q:?}, q̇ = {qd:?}: {x} ≠ {y}"
+            );
+        }
+        checked += 1;
+    }
+    assert!(checked >= 250, "{name}: only {checked} states checked");
+}
+
+#[test]
+fn compiled_builtins_compute_their_programs_bit_for_bit() {
+    computes_its_programs_bit_for_bit::<3>("elbow3r", &Elbow3R);
+    computes_its_programs_bit_for_bit::<2>("planar2r", &Planar2R);
+    computes_its_programs_bit_for_bit::<4>("scara", &Scara);
+    computes_its_programs_bit_for_bit::<6>("puma560", &Puma560);
+    computes_its_programs_bit_for_bit::<7>("panda7", &Panda7);
+    computes_its_programs_bit_for_bit::<7>("panda7_urdf", &Panda7Urdf);
 }
 
 fn general_chains_match<const N: usize>(seeds: std::ops::Range<u64>) {

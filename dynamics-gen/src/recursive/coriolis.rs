@@ -13,6 +13,9 @@
 //! Ṁ = C + Cᵀ). K and R are carried at half scale, which absorbs every ½; for a revolute
 //! joint about a coordinate axis the terms of Fᵢ and Gᵢ that cancel are left out by writing
 //! them explicitly.
+//!
+//! Yᵢ and Fᵢ go down through the same stages side by side; their components are recorded as
+//! lane pairs, which the emitter may compute as two-lane values ([`crate::lanes`]).
 
 use super::Tracer;
 use super::spatial::{Inertia, Spatial, Sym3};
@@ -74,6 +77,7 @@ impl Tracer<'_> {
                 let stages = self.stages[j + 1].clone();
                 yi = self.force_down(&stages, yi);
                 fi = self.force_down(&stages, fi);
+                self.pair_lanes(yi, fi);
                 c[j][i] = self.sdot(self.axes[j], fi);
                 gi = self.force_down(&stages, gi);
                 let a = self.sdot(rates[j], yi);
@@ -87,6 +91,13 @@ impl Tracer<'_> {
         };
         self.cache.coriolis = Some(parts.clone());
         parts
+    }
+
+    /// Records the components of `a` and `b`, carried through the same stages, as lane pairs.
+    fn pair_lanes(&mut self, a: Spatial, b: Spatial) {
+        for (x, y) in a.ang.iter().chain(&a.lin).zip(b.ang.iter().chain(&b.lin)) {
+            self.lane_pairs.push((x.node, y.node));
+        }
     }
 
     /// C(q, q̇), by rows, re-signed for the description's variables.

@@ -32,7 +32,7 @@ pub mod stages;
 pub use model::{ChainModel, ModelError};
 pub use rnea::NewtonEulerForm;
 
-use crate::ir::{Dag, Input, Node, Value};
+use crate::ir::{Dag, Input, Node, NodeId, Value};
 use spatial::{Inertia, Spatial, Sym3};
 use stages::Stage;
 
@@ -49,6 +49,9 @@ pub struct Tracer<'a> {
     /// Per link: its inertia about its body frame's origin.
     inertias: Vec<Inertia>,
     cache: kinematics::Cache,
+    /// Pairs of nodes traced through the same operations side by side (see
+    /// [`Tracer::lane_pairs`]).
+    lane_pairs: Vec<(NodeId, NodeId)>,
 }
 
 impl<'a> Tracer<'a> {
@@ -61,6 +64,7 @@ impl<'a> Tracer<'a> {
             axes: Vec::new(),
             inertias: Vec::new(),
             cache: kinematics::Cache::default(),
+            lane_pairs: Vec::new(),
         }
     }
 
@@ -88,6 +92,12 @@ impl<'a> Tracer<'a> {
     /// The finished DAG.
     pub fn into_dag(self) -> Dag {
         self.dag
+    }
+
+    /// Pairs of nodes that the trace computed through the same operations side by side, one
+    /// per lane: the emitter may write each as one two-lane value.
+    pub fn lane_pairs(&self) -> Vec<(NodeId, NodeId)> {
+        self.lane_pairs.clone()
     }
 
     /// The chain traced.

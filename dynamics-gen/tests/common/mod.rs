@@ -203,15 +203,39 @@ pub fn states<const N: usize>(
 /// operations that would be emitted, behind the same trait as every other model.
 pub struct Interpreted<const N: usize> {
     pipeline: dynamics_gen::Pipeline,
+    sin_cos: fn(f64) -> (f64, f64),
 }
 
 impl<const N: usize> Interpreted<N> {
     /// Runs the generator's pipeline on `robot`.
     pub fn new(robot: &RobotDescription) -> Self {
+        Self::with_sin_cos(robot, f64::sin_cos)
+    }
+
+    /// As [`Interpreted::new`], with the sines and cosines of `sin_cos`.
+    pub fn with_sin_cos(robot: &RobotDescription, sin_cos: fn(f64) -> (f64, f64)) -> Self {
         assert_eq!(robot.dof(), N);
         Interpreted {
             pipeline: dynamics_gen::pipeline(robot).expect("derivable"),
+            sin_cos,
         }
+    }
+
+    /// The arguments of the programs' sines and cosines at `q` (each joint angle plus its
+    /// offset).
+    pub fn angles(&self, q: &[f64; N]) -> Vec<f64> {
+        self.pipeline
+            .simplifier
+            .symbols
+            .angles()
+            .iter()
+            .filter_map(|a| match a.kind {
+                dynamics_gen::symbolic::AngleKind::Joint { joint, offset } => {
+                    Some(q[joint] + offset)
+                }
+                _ => None,
+            })
+            .collect()
     }
 
     fn function(&self, kind: FunctionKind) -> &Function {
@@ -234,7 +258,7 @@ impl<const N: usize> Interpreted<N> {
         qdd: &[f64; N],
     ) -> Vec<f64> {
         self.function(kind)
-            .eval(&self.pipeline.simplifier.symbols, q, qd, qdd)
+            .eval_with(&self.pipeline.simplifier.symbols, q, qd, qdd, self.sin_cos)
     }
 }
 
@@ -289,6 +313,29 @@ impl<const N: usize> DynamicsModel<N> for Interpreted<N> {
             t: v[2 * N * N + N],
         }
     }
+}
+
+/// Every output of every function of `model` at (q, q̇), with q̈ = q̇ for τ, in one list.
+pub fn all_outputs<const N: usize>(
+    model: &impl DynamicsModel<N>,
+    q: &[f64; N],
+    qd: &[f64; N],
+) -> Vec<f64> {
+    let mcgt = model.mcgt(q, qd);
+    let mut all: Vec<f64> = model.mass_matrix(q).as_flattened().to_vec();
+    all.extend(model.coriolis_matrix(q, qd).as_flattened());
+    all.extend(model.gravity(q));
+    all.push(model.kinetic_energy(q, qd));
+    all.push(model.potential_energy(q));
+    all.extend(model.momentum(q, qd));
+    all.extend(model.beta(q, qd));
+    all.extend(model.nle(q, qd));
+    all.extend(model.inverse_dynamics(q, qd, qd));
+    all.extend(mcgt.m.as_flattened());
+    all.extend(mcgt.c.as_flattened());
+    all.extend(mcgt.g);
+    all.push(mcgt.t);
+    all
 }
 
 /// Euclidean norm.
