@@ -3,11 +3,15 @@
 //!
 //! The tracer names seed pairs (the two force vectors the Coriolis recursion carries down the
 //! chain side by side, component by component). From each seed the pairing follows the
-//! operands down the DAG for as long as the two sides are the same operation: `a + b` with
-//! `c + d` pairs `(a, c)` and `(b, d)` (or `(a, d)` and `(b, c)` where that matches better),
+//! operands down the DAG for as long as the two sides are the same operation (or a sum and a
+//! difference, computed as a sum with the second operand negated in the high lane): `a + b`
+//! with `c + d` pairs `(a, c)` and `(b, d)` (or `(a, d)` and `(b, c)` where that matches better),
 //! and stops where the two sides differ, at a value both share (used in both lanes) or at a
-//! leaf. The program is then ordered so that a pair comes after every value either of its
-//! nodes needs and before every use of either; pairs that would close a cycle are dropped.
+//! leaf. Pairs fed on both sides by values packed from scalars are dropped, and so are pairs
+//! that would close a cycle (a lane needing the other lane's result). The program is then
+//! ordered so that a pair comes after every value either of its nodes needs and before every
+//! use of either, and the pairs are kept only if they save instructions
+//! ([`LanePlan::instructions_saved`]).
 
 use std::cmp::Reverse;
 use std::collections::{BTreeMap, BinaryHeap};
@@ -61,6 +65,17 @@ pub struct LanePlan {
 impl LanePlan {
     /// The plan for `function`, whose live nodes are `live` (in id order).
     pub fn new(function: &Function, live: &[NodeId]) -> LanePlan {
+        let scalar = || LanePlan {
+            pairs: Vec::new(),
+            order: live
+                .iter()
+                .filter(|&&id| lane_op(function.dag.node(id)).is_some())
+                .map(|&id| Unit::Scalar(id))
+                .collect(),
+        };
+        if function.lanes.is_empty() {
+            return scalar();
+        }
         let mut is_live = vec![false; function.dag.len()];
         for &id in live {
             is_live[id as usize] = true;
@@ -71,22 +86,15 @@ impl LanePlan {
             match order(function, live, &pairs) {
                 Ok(order) => {
                     let plan = LanePlan { pairs, order };
-                    if plan.instructions_saved(function) > 0 {
-                        return plan;
-                    }
-                    let order = live
-                        .iter()
-                        .filter(|&&id| lane_op(function.dag.node(id)).is_some())
-                        .map(|&id| Unit::Scalar(id))
-                        .collect();
-                    return LanePlan {
-                        pairs: Vec::new(),
-                        order,
+                    return if plan.instructions_saved(function) > 0 {
+                        plan
+                    } else {
+                        scalar()
                     };
                 }
                 // A cycle through pairs: those on it are computed alone instead.
+                Err(stuck) if stuck.is_empty() => return scalar(),
                 Err(stuck) => {
-                    assert!(!stuck.is_empty(), "a DAG without pairs has no cycle");
                     for k in stuck {
                         for id in pairs[k].nodes {
                             excluded[id as usize] = true;
@@ -96,9 +104,7 @@ impl LanePlan {
             }
         }
     }
-}
 
-impl LanePlan {
     /// The instructions the pairs save, less those they cost: one per pair, against one per
     /// value packed from two scalars that are not both constants, per distinct scalar
     /// broadcast, per high lane negated and per high lane read back as a scalar. (The low lane
