@@ -77,7 +77,7 @@ impl Tracer<'_> {
                 let stages = self.stages[j + 1].clone();
                 yi = self.force_down(&stages, yi);
                 fi = self.force_down(&stages, fi);
-                self.pair_lanes(yi, fi);
+                self.pair_lanes(0, yi, fi);
                 c[j][i] = self.sdot(self.axes[j], fi);
                 gi = self.force_down(&stages, gi);
                 let a = self.sdot(rates[j], yi);
@@ -91,13 +91,6 @@ impl Tracer<'_> {
         };
         self.cache.coriolis = Some(parts.clone());
         parts
-    }
-
-    /// Records the components of `a` and `b`, carried through the same stages, as lane pairs.
-    fn pair_lanes(&mut self, a: Spatial, b: Spatial) {
-        for (x, y) in a.ang.iter().chain(&a.lin).zip(b.ang.iter().chain(&b.lin)) {
-            self.lane_pairs.push((x.node, y.node));
-        }
     }
 
     /// C(q, q̇), by rows, re-signed for the description's variables.

@@ -50,8 +50,8 @@ pub struct Tracer<'a> {
     inertias: Vec<Inertia>,
     cache: kinematics::Cache,
     /// Pairs of nodes traced through the same operations side by side (see
-    /// [`Tracer::lane_pairs`]).
-    lane_pairs: Vec<(NodeId, NodeId)>,
+    /// [`Tracer::lane_pairs`]): the Coriolis recursion's, then the mass matrix's.
+    lane_pairs: [Vec<(NodeId, NodeId)>; 2],
 }
 
 impl<'a> Tracer<'a> {
@@ -64,7 +64,7 @@ impl<'a> Tracer<'a> {
             axes: Vec::new(),
             inertias: Vec::new(),
             cache: kinematics::Cache::default(),
-            lane_pairs: Vec::new(),
+            lane_pairs: [Vec::new(), Vec::new()],
         }
     }
 
@@ -95,9 +95,18 @@ impl<'a> Tracer<'a> {
     }
 
     /// Pairs of nodes that the trace computed through the same operations side by side, one
-    /// per lane: the emitter may write each as one two-lane value.
+    /// per lane: the emitter may write each as one two-lane value. The Coriolis recursion's
+    /// come first: where a node is in pairs of both (`mcgt`), its Y–F pair saves more.
     pub fn lane_pairs(&self) -> Vec<(NodeId, NodeId)> {
-        self.lane_pairs.clone()
+        self.lane_pairs.concat()
+    }
+
+    /// Records the components of `a` and `b`, carried through the same stages, as lane pairs
+    /// of the list `list` (0: the Coriolis recursion's, 1: the mass matrix's).
+    fn pair_lanes(&mut self, list: usize, a: spatial::Spatial, b: spatial::Spatial) {
+        for (x, y) in a.ang.iter().chain(&a.lin).zip(b.ang.iter().chain(&b.lin)) {
+            self.lane_pairs[list].push((x.node, y.node));
+        }
     }
 
     /// The chain traced.
