@@ -22,7 +22,7 @@ use quote::{format_ident, quote};
 
 use crate::function::{Function, OpCount, Outputs};
 use crate::ir::{Input, Node, NodeId, Value};
-use crate::lanes::{LaneOp, LanePlan, Unit};
+use crate::lanes::{LaneOp, LanePlan, Unit, lane_of, same_pair};
 use crate::symbolic::{AngleKind, Symbols};
 
 /// Everything the emitter needs to know about one model.
@@ -56,8 +56,6 @@ enum Prec {
 struct Body<'a> {
     function: &'a Function,
     names: BTreeMap<NodeId, TokenStream>,
-    /// The nodes computed in a pair: its number and whether in the high lane.
-    lanes: BTreeMap<NodeId, (usize, bool)>,
 }
 
 impl Body<'_> {
@@ -134,7 +132,6 @@ pub fn expand_function(
     let mut body = Body {
         function,
         names: BTreeMap::new(),
-        lanes: BTreeMap::new(),
     };
     let mut statements = Vec::new();
     let mut uses_q = false;
@@ -231,6 +228,7 @@ pub fn expand_function(
     }
     // Shared values, and the pairs computed as two lanes (`crate::lanes`).
     let plan = LanePlan::new(function, &live);
+    let lane = lane_of(&plan.pairs);
     let mut temp = 0usize;
     for unit in &plan.order {
         let id = match *unit {
@@ -242,12 +240,8 @@ pub fn expand_function(
                         let x = body.operand(lo, Prec::Sum);
                         return quote!(::dynamics::lanes::F64x2::splat(#x));
                     }
-                    if let (Some(a), Some(b)) = (body.lanes.get(&lo), body.lanes.get(&hi))
-                        && a.0 == b.0
-                        && !a.1
-                        && b.1
-                    {
-                        let ident = format_ident!("p{}", a.0);
+                    if let Some(k) = same_pair(&lane, [lo, hi]) {
+                        let ident = format_ident!("p{}", k + 1);
                         return if negate_high {
                             quote!(#ident.negate_high())
                         } else {
@@ -274,8 +268,6 @@ pub fn expand_function(
                 statements.push(quote!(let #ident = #definition;));
                 body.names.insert(pair.nodes[0], quote!(#ident.lo()));
                 body.names.insert(pair.nodes[1], quote!(#ident.hi()));
-                body.lanes.insert(pair.nodes[0], (k + 1, false));
-                body.lanes.insert(pair.nodes[1], (k + 1, true));
                 continue;
             }
         };

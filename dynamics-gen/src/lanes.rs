@@ -110,11 +110,7 @@ impl LanePlan {
     /// broadcast, per high lane negated and per high lane read back as a scalar. (The low lane
     /// reads back for free.) The pairs are worth writing only where this is positive.
     pub fn instructions_saved(&self, function: &Function) -> i64 {
-        let mut lane: BTreeMap<NodeId, (usize, bool)> = BTreeMap::new();
-        for (k, pair) in self.pairs.iter().enumerate() {
-            lane.insert(pair.nodes[0], (k, false));
-            lane.insert(pair.nodes[1], (k, true));
-        }
+        let lane = lane_of(&self.pairs);
         let constant = |id: NodeId| matches!(function.dag.node(id), Node::Const(_));
         let mut cost = 0i64;
         let mut broadcasts = std::collections::BTreeSet::new();
@@ -127,11 +123,7 @@ impl LanePlan {
         for pair in &self.pairs {
             for (side, &[lo, hi]) in pair.operands.iter().enumerate() {
                 let negated = side == 1 && pair.negate_high;
-                let packed = matches!(
-                    (lane.get(&lo), lane.get(&hi)),
-                    (Some(&(a, false)), Some(&(b, true))) if a == b
-                );
-                if packed {
+                if same_pair(&lane, [lo, hi]).is_some() {
                     cost += i64::from(negated);
                 } else if lo == hi && !negated {
                     if !constant(lo) {
@@ -158,6 +150,27 @@ impl LanePlan {
             read(v.node, &mut read_high);
         }
         self.pairs.len() as i64 - cost - broadcasts.len() as i64 - read_high.len() as i64
+    }
+}
+
+/// Where each paired node sits: its pair's index and whether in the high lane.
+pub type LaneOf = BTreeMap<NodeId, (usize, bool)>;
+
+/// The lanes of `pairs`.
+pub fn lane_of(pairs: &[Pair]) -> LaneOf {
+    let mut lane = LaneOf::new();
+    for (k, pair) in pairs.iter().enumerate() {
+        lane.insert(pair.nodes[0], (k, false));
+        lane.insert(pair.nodes[1], (k, true));
+    }
+    lane
+}
+
+/// The pair whose low and high lanes are `[lo, hi]`, in that order, if there is one.
+pub fn same_pair(lane: &LaneOf, [lo, hi]: [NodeId; 2]) -> Option<usize> {
+    match (lane.get(&lo), lane.get(&hi)) {
+        (Some(&(a, false)), Some(&(b, true))) if a == b => Some(a),
+        _ => None,
     }
 }
 
@@ -250,21 +263,14 @@ fn grow(function: &Function, is_live: &[bool], excluded: &[bool]) -> Vec<Pair> {
 /// instruction, as much as the pair saves.
 fn prune(function: &Function, mut pairs: Vec<Pair>) -> Vec<Pair> {
     loop {
-        let mut lane: BTreeMap<NodeId, (usize, bool)> = BTreeMap::new();
-        for (k, pair) in pairs.iter().enumerate() {
-            lane.insert(pair.nodes[0], (k, false));
-            lane.insert(pair.nodes[1], (k, true));
-        }
+        let lane = lane_of(&pairs);
         let cheap = |[lo, hi]: [NodeId; 2]| {
             lo == hi
                 || matches!(
                     (function.dag.node(lo), function.dag.node(hi)),
                     (Node::Const(_), Node::Const(_))
                 )
-                || matches!(
-                    (lane.get(&lo), lane.get(&hi)),
-                    (Some(&(a, false)), Some(&(b, true))) if a == b
-                )
+                || same_pair(&lane, [lo, hi]).is_some()
         };
         let before = pairs.len();
         let kept: Vec<Pair> = pairs
