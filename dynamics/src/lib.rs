@@ -19,6 +19,7 @@ extern crate self as dynamics;
 pub mod chain;
 pub mod generated;
 pub mod hint;
+pub mod kernel;
 pub mod lanes;
 pub mod mass_scaled;
 pub mod math;

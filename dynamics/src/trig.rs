@@ -9,6 +9,11 @@
 //! sin r and cos r, then the quadrant n mod 4 picks and signs them by bit masks. Error below
 //! 1 ulp against the true value for |x| < 2²⁰·π/2 ≈ 1.6·10⁶ (tested against `std`); beyond
 //! that, and for ±∞ and NaN, it defers to `libm`'s `sin` and `cos` (NaN in, NaN out).
+//!
+//! The `_with` versions take the [`Kernel`] of the generated code that calls them: with
+//! [`Fused`](crate::kernel::Fused) the polynomials' Horner steps are fused multiply–adds.
+
+use crate::kernel::{Kernel, Separate};
 
 /// Below this magnitude the Cody–Waite reduction is exact enough; above, `libm` reduces.
 const MEDIUM_LIMIT: f64 = 1647099.0;
@@ -44,26 +49,44 @@ const C6: f64 = f64::from_bits(0xBDA8FAE9_BE8838D4);
 /// `(sin x, cos x)` of `x` \[rad\], within 1 ulp.
 #[inline(always)]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    let ([s], [c]) = sin_cos_lanes([x]);
-    (s, c)
+    sin_cos_with::<Separate>(x)
 }
 
 /// `([sin a, sin b], [cos a, cos b])` of `[a, b]` \[rad\], within 1 ulp: the two angles go
 /// through the same operations side by side, which the compiler packs into SIMD lanes.
 #[inline(always)]
 pub fn sin_cos2(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
-    sin_cos_lanes(x)
+    sin_cos_lanes::<Separate, 2>(x)
 }
 
 /// `(sin, cos)` of four angles \[rad\], lane by lane, within 1 ulp: as [`sin_cos2`], with the
 /// latency of one call for all four.
 #[inline(always)]
 pub fn sin_cos4(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
-    sin_cos_lanes(x)
+    sin_cos_lanes::<Separate, 4>(x)
+}
+
+/// [`sin_cos`] with the polynomials' multiply–adds rounded by `K` (within 1 ulp either way).
+#[inline(always)]
+pub fn sin_cos_with<K: Kernel>(x: f64) -> (f64, f64) {
+    let ([s], [c]) = sin_cos_lanes::<K, 1>([x]);
+    (s, c)
+}
+
+/// [`sin_cos2`] with the polynomials' multiply–adds rounded by `K`.
+#[inline(always)]
+pub fn sin_cos2_with<K: Kernel>(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
+    sin_cos_lanes::<K, 2>(x)
+}
+
+/// [`sin_cos4`] with the polynomials' multiply–adds rounded by `K`.
+#[inline(always)]
+pub fn sin_cos4_with<K: Kernel>(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
+    sin_cos_lanes::<K, 4>(x)
 }
 
 #[inline(always)]
-fn sin_cos_lanes<const L: usize>(x: [f64; L]) -> ([f64; L], [f64; L]) {
+fn sin_cos_lanes<K: Kernel, const L: usize>(x: [f64; L]) -> ([f64; L], [f64; L]) {
     // Tested on all lanes without a short circuit, so that it stays one packed compare.
     if !x.iter().fold(true, |all, x| all & (x.abs() < MEDIUM_LIMIT)) {
         return (x.map(libm::sin), x.map(libm::cos));
@@ -104,15 +127,26 @@ fn sin_cos_lanes<const L: usize>(x: [f64; L]) -> ([f64; L], [f64; L]) {
     let z = lanes(&|i| y[i] * y[i]);
     let zz = lanes(&|i| z[i] * z[i]);
     let v = lanes(&|i| z[i] * y[i]);
-    let rs = lanes(&|i| S2 + z[i] * (S3 + z[i] * S4) + z[i] * zz[i] * (S5 + z[i] * S6));
-    let s = lanes(&|i| y[i] - ((z[i] * (0.5 * tail[i] - v[i] * rs[i]) - tail[i]) - v[i] * S1));
+    // Horner steps as multiply–adds of `K`; with `Separate` the same operations, in the same
+    // order, as fdlibm's.
+    let rs = lanes(&|i| {
+        let low = K::mul_add(z[i], K::mul_add(z[i], S4, S3), S2);
+        K::mul_add(z[i] * zz[i], K::mul_add(z[i], S6, S5), low)
+    });
+    let s = lanes(&|i| {
+        let inner = K::mul_add(-v[i], rs[i], 0.5 * tail[i]);
+        y[i] - K::mul_add(-v[i], S1, K::mul_add(z[i], inner, -tail[i]))
+    });
     let rc = lanes(&|i| {
-        z[i] * (C1 + z[i] * (C2 + z[i] * C3)) + zz[i] * zz[i] * (C4 + z[i] * (C5 + z[i] * C6))
+        let high = K::mul_add(z[i], K::mul_add(z[i], C6, C5), C4);
+        let low = K::mul_add(z[i], K::mul_add(z[i], C3, C2), C1);
+        K::mul_add(z[i], low, zz[i] * zz[i] * high)
     });
     let hz = lanes(&|i| 0.5 * z[i]);
     let one_minus_hz = lanes(&|i| 1.0 - hz[i]);
     let c = lanes(&|i| {
-        one_minus_hz[i] + (((1.0 - one_minus_hz[i]) - hz[i]) + (z[i] * rc[i] - y[i] * tail[i]))
+        one_minus_hz[i]
+            + (((1.0 - one_minus_hz[i]) - hz[i]) + K::mul_add(z[i], rc[i], -(y[i] * tail[i])))
     });
 
     // Quadrant n mod 4: (s, c), (c, −s), (−s, −c), (−c, s), by bit masks.
@@ -149,25 +183,26 @@ mod tests {
     }
 
     fn assert_close(x: f64) {
+        assert_close_with::<Separate>(x);
+        assert_close_with::<crate::kernel::Fused>(x);
+        // The plain versions are the `Separate` ones.
+        let separate = sin_cos_with::<Separate>(x);
+        assert_eq!(sin_cos(x), separate);
+        assert_eq!(sin_cos2([x, 0.5]).0[0], separate.0);
+        assert_eq!(sin_cos4([0.5, -1.0, x, 2.0]).1[2], separate.1);
+    }
+
+    fn assert_close_with<K: Kernel>(x: f64) {
         let (s_ref, c_ref) = x.sin_cos();
-        let (s, c) = sin_cos(x);
+        let (s, c) = sin_cos_with::<K>(x);
         assert!(ulps(s, s_ref) <= 1, "sin({x:e}) = {s:e}, std {s_ref:e}");
         assert!(ulps(c, c_ref) <= 1, "cos({x:e}) = {c:e}, std {c_ref:e}");
-        // The paired version, with a partner that does not need the extra reduction rounds.
-        let ([s, _], [c, _]) = sin_cos2([x, 0.5]);
-        assert!(
-            ulps(s, s_ref) <= 1,
-            "sin_cos2: sin({x:e}) = {s:e}, std {s_ref:e}"
-        );
-        assert!(
-            ulps(c, c_ref) <= 1,
-            "sin_cos2: cos({x:e}) = {c:e}, std {c_ref:e}"
-        );
-        let ([_, _, s, _], [_, _, c, _]) = sin_cos4([0.5, -1.0, x, 2.0]);
-        assert!(
-            ulps(s, s_ref) <= 1 && ulps(c, c_ref) <= 1,
-            "sin_cos4: sin_cos({x:e}) = ({s:e}, {c:e}), std ({s_ref:e}, {c_ref:e})"
-        );
+        // The paired version, with a partner that does not need the extra reduction rounds;
+        // every lane computes what one angle alone does.
+        let ([s2, _], [c2, _]) = sin_cos2_with::<K>([x, 0.5]);
+        assert_eq!((s2, c2), (s, c), "sin_cos2({x:e})");
+        let ([_, _, s4, _], [_, _, c4, _]) = sin_cos4_with::<K>([0.5, -1.0, x, 2.0]);
+        assert_eq!((s4, c4), (s, c), "sin_cos4({x:e})");
     }
 
     #[test]
