@@ -20,7 +20,8 @@ use std::fmt::Write as _;
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use crate::function::{Function, OpCount, Outputs};
+use crate::function::{Function, FunctionKind, OpCount, Outputs};
+use crate::fuse::{Operand, multiply_adds};
 use crate::ir::{Input, Node, NodeId, Value};
 use crate::lanes::{LaneOp, LanePlan, Unit, lane_of, same_pair};
 use crate::symbolic::{AngleKind, Symbols};
@@ -56,6 +57,7 @@ enum Prec {
 struct Body<'a> {
     function: &'a Function,
     names: BTreeMap<NodeId, TokenStream>,
+    multiply_adds: BTreeMap<NodeId, Operand>,
 }
 
 impl Body<'_> {
@@ -76,6 +78,9 @@ impl Body<'_> {
     }
 
     fn definition(&self, id: NodeId) -> (TokenStream, Prec) {
+        if let Some(&fused) = self.multiply_adds.get(&id) {
+            return (self.multiply_add(id, fused), Prec::Atom);
+        }
         match self.function.dag.node(id) {
             Node::Const(bits) => {
                 let lit = Literal::f64_unsuffixed(f64::from_bits(bits));
@@ -99,6 +104,37 @@ impl Body<'_> {
         }
     }
 
+    /// `K::mul_add(x, y, c)` for the sum or difference `id` of `c` and the product `x · y`.
+    fn multiply_add(&self, id: NodeId, fused: Operand) -> TokenStream {
+        let (subtract, a, b) = match self.function.dag.node(id) {
+            Node::Add(a, b) => (false, a, b),
+            Node::Sub(a, b) => (true, a, b),
+            _ => unreachable!("only sums and differences absorb a product"),
+        };
+        let (product, other) = match fused {
+            Operand::First => (a, b),
+            Operand::Second => (b, a),
+        };
+        let Node::Mul(x, y) = self.function.dag.node(product) else {
+            unreachable!("a fused operand is a product")
+        };
+        let negated = |id: NodeId| {
+            let atom = self.operand(id, Prec::Atom);
+            quote!(-#atom)
+        };
+        let (x, y) = match (subtract, fused) {
+            // c − x·y = (−x)·y + c
+            (true, Operand::Second) => (negated(x), self.expr(y).0),
+            _ => (self.expr(x).0, self.expr(y).0),
+        };
+        let c = match (subtract, fused) {
+            // x·y − c
+            (true, Operand::First) => negated(other),
+            _ => self.expr(other).0,
+        };
+        quote!(K::mul_add(#x, #y, #c))
+    }
+
     fn value(&self, v: Value) -> TokenStream {
         if v.neg {
             let inner = self.operand(v.node, Prec::Atom);
@@ -109,14 +145,15 @@ impl Body<'_> {
     }
 }
 
-/// The body and signature of one trait method.
+/// One function: its program, a method of `dynamics::kernel::Programs` generic over the
+/// kernel, and its `DynamicsModel` method, which runs the program with the CPU's kernel.
 pub fn expand_function(
     function: &Function,
     symbols: &Symbols,
     dof: usize,
     op_count: OpCount,
     form: &str,
-) -> TokenStream {
+) -> (TokenStream, TokenStream) {
     let live = function.live();
     let mut uses: BTreeMap<NodeId, usize> = BTreeMap::new();
     for &id in &live {
@@ -129,9 +166,11 @@ pub fn expand_function(
         *uses.entry(v.node).or_default() += 1;
     }
 
+    let plan = LanePlan::new(function, &live);
     let mut body = Body {
         function,
         names: BTreeMap::new(),
+        multiply_adds: multiply_adds(function, &live, &plan),
     };
     let mut statements = Vec::new();
     let mut uses_q = false;
@@ -189,12 +228,12 @@ pub fn expand_function(
         statements.push(match chunk {
             [(a, sa, ca), (b, sb, cb), (c, sc, cc), (d, sd, cd)] => quote!(
                 let ([#sa, #sb, #sc, #sd], [#ca, #cb, #cc, #cd]) =
-                    ::dynamics::trig::sin_cos4([#a, #b, #c, #d]);
+                    ::dynamics::trig::sin_cos4_with::<K>([#a, #b, #c, #d]);
             ),
             [(a, sa, ca), (b, sb, cb)] => {
-                quote!(let ([#sa, #sb], [#ca, #cb]) = ::dynamics::trig::sin_cos2([#a, #b]);)
+                quote!(let ([#sa, #sb], [#ca, #cb]) = ::dynamics::trig::sin_cos2_with::<K>([#a, #b]);)
             }
-            [(a, s, c)] => quote!(let (#s, #c) = ::dynamics::trig::sin_cos(#a);),
+            [(a, s, c)] => quote!(let (#s, #c) = ::dynamics::trig::sin_cos_with::<K>(#a);),
             _ => unreachable!("chunks of four, two or one"),
         });
     }
@@ -227,7 +266,6 @@ pub fn expand_function(
         body.names.insert(id, quote!(#ident));
     }
     // Shared values, and the pairs computed as two lanes (`crate::lanes`).
-    let plan = LanePlan::new(function, &live);
     let lane = lane_of(&plan.pairs);
     let mut temp = 0usize;
     for unit in &plan.order {
@@ -325,42 +363,77 @@ pub fn expand_function(
         }
     };
     let name = format_ident!("{}", function.kind.name());
-    let q = if uses_q {
-        format_ident!("q")
-    } else {
-        format_ident!("_q")
+    let program = format_ident!("{}_with", function.kind.name());
+    let call = format_ident!("{}", call_name(function.kind));
+    let unused = |used: bool, name: &str| {
+        if used {
+            format_ident!("{name}")
+        } else {
+            format_ident!("_{name}")
+        }
     };
-    let qd = if uses_qd {
-        format_ident!("qd")
-    } else {
-        format_ident!("_qd")
-    };
-    let qdd = if uses_qdd {
-        format_ident!("qdd")
-    } else {
-        format_ident!("_qdd")
-    };
-    let params = if function.kind.takes_acceleration() {
-        quote!(&self, #q: &[f64; #n], #qd: &[f64; #n], #qdd: &[f64; #n])
+    let (q, qd, qdd) = (
+        unused(uses_q, "q"),
+        unused(uses_qd, "qd"),
+        unused(uses_qdd, "qdd"),
+    );
+    let (params, args, fields) = if function.kind.takes_acceleration() {
+        (
+            quote!(#q: &[f64; #n], #qd: &[f64; #n], #qdd: &[f64; #n]),
+            quote!(q: &[f64; #n], qd: &[f64; #n], qdd: &[f64; #n]),
+            quote!(q, qd, qdd),
+        )
     } else if function.kind.takes_velocity() {
-        quote!(&self, #q: &[f64; #n], #qd: &[f64; #n])
+        (
+            quote!(#q: &[f64; #n], #qd: &[f64; #n]),
+            quote!(q: &[f64; #n], qd: &[f64; #n]),
+            quote!(q, qd),
+        )
     } else {
-        quote!(&self, #q: &[f64; #n])
+        (quote!(#q: &[f64; #n]), quote!(q: &[f64; #n]), quote!(q))
     };
-    let doc = if plan.pairs.is_empty() {
-        format!(" {op_count}; {form}.")
-    } else {
-        let pairs = plan.pairs.len();
-        format!(" {op_count}; {form}; {pairs} pairs of them in two SIMD lanes.")
-    };
-    quote! {
-        #[doc = #doc]
-        #[inline]
-        fn #name(#params) -> #ret {
+    let mut doc = format!(" {op_count}; {form}");
+    if !plan.pairs.is_empty() {
+        let _ = write!(doc, "; {} pairs in two SIMD lanes", plan.pairs.len());
+    }
+    if !body.multiply_adds.is_empty() {
+        let _ = write!(doc, "; {} multiply–adds", body.multiply_adds.len());
+    }
+    doc.push('.');
+    let program_doc = format!(
+        " The program of [`DynamicsModel::{name}`](::dynamics::DynamicsModel::{name}), its \
+         multiply–adds rounded by `K`."
+    );
+    let program = quote! {
+        #[doc = #program_doc]
+        #[inline(always)]
+        fn #program<K: ::dynamics::kernel::Kernel>(&self, #params) -> #ret {
             #(#statements)*
             #result
         }
-    }
+    };
+    let method = quote! {
+        #[doc = #doc]
+        #[inline]
+        fn #name(&self, #args) -> #ret {
+            ::dynamics::kernel::run(::dynamics::kernel::calls::#call { model: self, #fields })
+        }
+    };
+    (program, method)
+}
+
+/// The name of the `dynamics::kernel::calls` struct that runs a function's program.
+fn call_name(kind: FunctionKind) -> String {
+    kind.name()
+        .split('_')
+        .map(|word| {
+            let mut chars = word.chars();
+            chars
+                .next()
+                .map(|first| first.to_ascii_uppercase().to_string() + chars.as_str())
+                .unwrap_or_default()
+        })
+        .collect()
 }
 
 /// The model's struct and its `DynamicsModel` impl.
@@ -375,9 +448,12 @@ pub fn expand_model(spec: &ModelSpec) -> TokenStream {
         spec.joint_kinds.join(", "),
         spec.source_label
     );
-    let methods = spec.functions.iter().zip(&spec.forms).map(|(f, form)| {
-        expand_function(f, spec.symbols, spec.dof, f.op_count(spec.symbols), form)
-    });
+    let (programs, methods): (Vec<_>, Vec<_>) = spec
+        .functions
+        .iter()
+        .zip(&spec.forms)
+        .map(|(f, form)| expand_function(f, spec.symbols, spec.dof, f.op_count(spec.symbols), form))
+        .unzip();
     quote! {
         #[doc = #doc]
         #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -388,6 +464,10 @@ pub fn expand_model(spec: &ModelSpec) -> TokenStream {
             pub const NAME: &'static str = #name;
             /// Number of joints.
             pub const DOF: usize = #n;
+        }
+
+        impl ::dynamics::kernel::Programs<#n> for #ident {
+            #(#programs)*
         }
 
         impl ::dynamics::DynamicsModel<#n> for #ident {

@@ -4,9 +4,12 @@
 
 #![allow(non_snake_case)]
 
+use std::collections::BTreeMap;
 use std::fmt;
 
+use crate::fuse::{Operand, Rounding, multiply_adds};
 use crate::ir::{Dag, Input, Node, NodeId, Value};
+use crate::lanes::LanePlan;
 use crate::symbolic::{AngleId, AngleKind, Symbols};
 
 /// The values a generated function returns, in the shape of its Rust return type.
@@ -226,13 +229,14 @@ impl Function {
     }
 
     /// Runs the program in `f64` (with `std`'s `sin_cos`): exactly the operations that are
-    /// emitted, for checking the lowering against other models.
+    /// emitted, each rounded separately, for checking the lowering against other models.
     pub fn eval(&self, symbols: &Symbols, q: &[f64], qd: &[f64], qdd: &[f64]) -> Vec<f64> {
-        self.eval_with(symbols, q, qd, qdd, f64::sin_cos)
+        self.eval_with(symbols, q, qd, qdd, f64::sin_cos, Rounding::Separate)
     }
 
-    /// As [`Function::eval`], with the sines and cosines of `sin_cos`: with the one the
-    /// emitted code calls, the results are those of the emitted code, bit for bit.
+    /// As [`Function::eval`], with the sines and cosines of `sin_cos` and the emitted
+    /// multiply–adds ([`crate::fuse`]) rounded as `rounding` says: with the `sin_cos` and the
+    /// kernel the emitted code runs, the results are those of the emitted code, bit for bit.
     pub fn eval_with(
         &self,
         symbols: &Symbols,
@@ -240,22 +244,43 @@ impl Function {
         qd: &[f64],
         qdd: &[f64],
         sin_cos: impl Fn(f64) -> (f64, f64),
+        rounding: Rounding,
     ) -> Vec<f64> {
-        let mut values = vec![0.0; self.dag.len()];
-        for id in self.live() {
+        let live = self.live();
+        let fused: BTreeMap<NodeId, Operand> = match rounding {
+            Rounding::Separate => BTreeMap::new(),
+            Rounding::Fused => multiply_adds(self, &live, &LanePlan::new(self, &live)),
+        };
+        let mut values = vec![0.0_f64; self.dag.len()];
+        for id in live {
             let v = |n: NodeId| values[n as usize];
-            values[id as usize] = match self.dag.node(id) {
-                Node::Const(bits) => f64::from_bits(bits),
-                Node::Input(Input::Q(i)) => q[i],
-                Node::Input(Input::Qd(i)) => qd[i],
-                Node::Input(Input::Qdd(i)) => qdd[i],
-                Node::Trig { angle, cos } => {
+            let node = self.dag.node(id);
+            values[id as usize] = match (node, fused.get(&id)) {
+                (Node::Add(a, b) | Node::Sub(a, b), Some(&which)) => {
+                    let (product, other) = match which {
+                        Operand::First => (a, b),
+                        Operand::Second => (b, a),
+                    };
+                    let Node::Mul(x, y) = self.dag.node(product) else {
+                        unreachable!("a fused operand is a product")
+                    };
+                    match (node, which) {
+                        (Node::Sub(..), Operand::Second) => (-v(x)).mul_add(v(y), v(other)),
+                        (Node::Sub(..), Operand::First) => v(x).mul_add(v(y), -v(other)),
+                        _ => v(x).mul_add(v(y), v(other)),
+                    }
+                }
+                (Node::Const(bits), _) => f64::from_bits(bits),
+                (Node::Input(Input::Q(i)), _) => q[i],
+                (Node::Input(Input::Qd(i)), _) => qd[i],
+                (Node::Input(Input::Qdd(i)), _) => qdd[i],
+                (Node::Trig { angle, cos }, _) => {
                     let (s, c) = sin_cos(joint_angle_value(symbols, angle, q));
                     if cos { c } else { s }
                 }
-                Node::Add(a, b) => v(a) + v(b),
-                Node::Sub(a, b) => v(a) - v(b),
-                Node::Mul(a, b) => v(a) * v(b),
+                (Node::Add(a, b), None) => v(a) + v(b),
+                (Node::Sub(a, b), None) => v(a) - v(b),
+                (Node::Mul(a, b), _) => v(a) * v(b),
             };
         }
         self.outputs

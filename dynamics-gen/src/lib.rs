@@ -102,6 +102,8 @@ pub mod forms;
 #[cfg(feature = "codegen")]
 pub mod function;
 #[cfg(feature = "codegen")]
+pub mod fuse;
+#[cfg(feature = "codegen")]
 mod generate;
 #[cfg(feature = "codegen")]
 pub mod ir;

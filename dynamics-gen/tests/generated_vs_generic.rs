@@ -7,10 +7,14 @@
 
 mod common;
 
-use common::{Interpreted, all_outputs, compare_models, random_chain, states};
+use std::marker::PhantomData;
+
+use common::{Interpreted, WithKernel, all_outputs, compare_models, random_chain, states};
 use dynamics::generated::{Panda7, Panda7Urdf, Planar2R, Puma560, Scara};
+use dynamics::kernel::Programs;
 use dynamics::{DynamicsModel, Elbow3R, NewtonEuler};
 use dynamics_gen::RobotDescription;
+use dynamics_gen::fuse::Rounding;
 
 const TOL: f64 = 1e-12;
 
@@ -292,44 +296,73 @@ fn compiled_panda7_and_its_urdf_match_newton_euler_on_10000_states_and_pinocchio
     );
 }
 
-/// The compiled model computes its programs bit for bit: every output of every function
-/// equals the interpreter's, run with the sines and cosines the emitted code calls. States
-/// with an angle within 10⁻³ of a multiple of π/2 are left out: there `sin_cos4` may reduce
-/// all four of its angles more precisely than `sin_cos` reduces one (both within 1 ulp).
-fn computes_its_programs_bit_for_bit<const N: usize>(name: &str, compiled: &impl DynamicsModel<N>) {
+/// The compiled model computes its programs bit for bit: every output of every function,
+/// with each kernel, equals the interpreter's, run with the sines and cosines and the
+/// rounding of that kernel; and the trait's methods give the results of the kernel
+/// `dynamics::kernel::fused()` names. States with an angle within 10⁻³ of a multiple of π/2
+/// are left out: there `sin_cos4` may reduce all four of its angles more precisely than
+/// `sin_cos` reduces one (both within 1 ulp).
+fn computes_its_programs_bit_for_bit<const N: usize, M>(name: &str, compiled: &M)
+where
+    M: DynamicsModel<N> + Programs<N>,
+{
+    use dynamics::kernel::{Fused, Separate};
+    use dynamics::trig::sin_cos_with;
     let robot = builtin(name);
-    let interpreted = Interpreted::<N>::with_sin_cos(&robot, dynamics::trig::sin_cos);
+    let separate =
+        Interpreted::<N>::with_kernel(&robot, sin_cos_with::<Separate>, Rounding::Separate);
+    let fused = Interpreted::<N>::with_kernel(&robot, sin_cos_with::<Fused>, Rounding::Fused);
     let quarter = std::f64::consts::FRAC_PI_2;
     let mut checked = 0;
+    let mut fused_differs = 0;
     for (q, qd) in states::<N>(&robot, 80, 300) {
         let near_quarter = |a: f64| (a / quarter - (a / quarter).round()).abs() * quarter < 1e-3;
-        if interpreted.angles(&q).into_iter().any(near_quarter) {
+        if separate.angles(&q).into_iter().any(near_quarter) {
             continue;
         }
-        let (got, want) = (
-            all_outputs(compiled, &q, &qd),
-            all_outputs(&interpreted, &q, &qd),
-        );
-        for (k, (x, y)) in got.iter().zip(&want).enumerate() {
-            assert_eq!(
-                x.to_bits(),
-                y.to_bits(),
-                "{name}: output {k} at q = {q:?}, q̇ = {qd:?}: {x} ≠ {y}"
-            );
+        let with_separate = all_outputs(&WithKernel(compiled, PhantomData::<Separate>), &q, &qd);
+        let with_fused = all_outputs(&WithKernel(compiled, PhantomData::<Fused>), &q, &qd);
+        let runs = [
+            ("separate", &with_separate, all_outputs(&separate, &q, &qd)),
+            ("fused", &with_fused, all_outputs(&fused, &q, &qd)),
+            (
+                "the trait's",
+                if dynamics::kernel::fused() {
+                    &with_fused
+                } else {
+                    &with_separate
+                },
+                all_outputs(compiled, &q, &qd),
+            ),
+        ];
+        for (kernel, want, got) in runs {
+            for (k, (x, y)) in got.iter().zip(want.iter()).enumerate() {
+                assert_eq!(
+                    x.to_bits(),
+                    y.to_bits(),
+                    "{name}, {kernel} kernel: output {k} at q = {q:?}, q̇ = {qd:?}: {x} ≠ {y}"
+                );
+            }
         }
+        fused_differs += usize::from(with_fused != with_separate);
         checked += 1;
     }
     assert!(checked >= 250, "{name}: only {checked} states checked");
+    // The two kernels are not the same code: somewhere their roundings part.
+    assert!(
+        fused_differs > 0,
+        "{name}: the fused programs never differ from the separate ones"
+    );
 }
 
 #[test]
 fn compiled_builtins_compute_their_programs_bit_for_bit() {
-    computes_its_programs_bit_for_bit::<3>("elbow3r", &Elbow3R);
-    computes_its_programs_bit_for_bit::<2>("planar2r", &Planar2R);
-    computes_its_programs_bit_for_bit::<4>("scara", &Scara);
-    computes_its_programs_bit_for_bit::<6>("puma560", &Puma560);
-    computes_its_programs_bit_for_bit::<7>("panda7", &Panda7);
-    computes_its_programs_bit_for_bit::<7>("panda7_urdf", &Panda7Urdf);
+    computes_its_programs_bit_for_bit::<3, _>("elbow3r", &Elbow3R);
+    computes_its_programs_bit_for_bit::<2, _>("planar2r", &Planar2R);
+    computes_its_programs_bit_for_bit::<4, _>("scara", &Scara);
+    computes_its_programs_bit_for_bit::<6, _>("puma560", &Puma560);
+    computes_its_programs_bit_for_bit::<7, _>("panda7", &Panda7);
+    computes_its_programs_bit_for_bit::<7, _>("panda7_urdf", &Panda7Urdf);
 }
 
 fn general_chains_match<const N: usize>(seeds: std::ops::Range<u64>) {

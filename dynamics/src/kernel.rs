@@ -15,6 +15,8 @@
 //! crate is compiled with FMA enabled (`-C target-feature=+fma`, or a `target-cpu` that has it),
 //! [`Separate`] otherwise.
 
+use crate::Mcgt;
+
 /// How `a · b + c` is rounded.
 pub trait Kernel {
     /// `a · b + c`.
@@ -57,6 +59,90 @@ pub trait Program {
     type Output;
     /// Computes it with `K`.
     fn run<K: Kernel>(self) -> Self::Output;
+}
+
+/// The functions of a generated model as programs generic over the kernel: the generated
+/// code implements this trait, and its [`DynamicsModel`](crate::DynamicsModel) methods run each program through
+/// [`run`] (with a struct of [`calls`]). Calling a program directly with a chosen kernel
+/// gives the result of that kernel on any CPU (slowly where `Fused` has no instruction).
+pub trait Programs<const N: usize> {
+    /// [`DynamicsModel::mass_matrix`](crate::DynamicsModel::mass_matrix) with kernel `K`.
+    fn mass_matrix_with<K: Kernel>(&self, q: &[f64; N]) -> [[f64; N]; N];
+    /// [`DynamicsModel::coriolis_matrix`](crate::DynamicsModel::coriolis_matrix) with kernel `K`.
+    fn coriolis_matrix_with<K: Kernel>(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N];
+    /// [`DynamicsModel::gravity`](crate::DynamicsModel::gravity) with kernel `K`.
+    fn gravity_with<K: Kernel>(&self, q: &[f64; N]) -> [f64; N];
+    /// [`DynamicsModel::kinetic_energy`](crate::DynamicsModel::kinetic_energy) with kernel `K`.
+    fn kinetic_energy_with<K: Kernel>(&self, q: &[f64; N], qd: &[f64; N]) -> f64;
+    /// [`DynamicsModel::potential_energy`](crate::DynamicsModel::potential_energy) with kernel `K`.
+    fn potential_energy_with<K: Kernel>(&self, q: &[f64; N]) -> f64;
+    /// [`DynamicsModel::momentum`](crate::DynamicsModel::momentum) with kernel `K`.
+    fn momentum_with<K: Kernel>(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N];
+    /// [`DynamicsModel::beta`](crate::DynamicsModel::beta) with kernel `K`.
+    fn beta_with<K: Kernel>(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N];
+    /// [`DynamicsModel::nle`](crate::DynamicsModel::nle) with kernel `K`.
+    fn nle_with<K: Kernel>(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N];
+    /// [`DynamicsModel::inverse_dynamics`](crate::DynamicsModel::inverse_dynamics) with kernel `K`.
+    fn inverse_dynamics_with<K: Kernel>(
+        &self,
+        q: &[f64; N],
+        qd: &[f64; N],
+        qdd: &[f64; N],
+    ) -> [f64; N];
+    /// [`DynamicsModel::mcgt`](crate::DynamicsModel::mcgt) with kernel `K`.
+    fn mcgt_with<K: Kernel>(&self, q: &[f64; N], qd: &[f64; N]) -> Mcgt<N>;
+}
+
+/// One [`Program`] per [`DynamicsModel`](crate::DynamicsModel) method: a call of the [`Programs`] method of that
+/// name on `model` with the arguments, for [`run`].
+pub mod calls {
+    use super::{Kernel, Program, Programs};
+
+    macro_rules! calls {
+        ($($(#[$doc:meta])* $call:ident: $method:ident($($arg:ident),*) -> $output:ty;)*) => {$(
+            $(#[$doc])*
+            #[derive(Debug)]
+            pub struct $call<'a, M, const N: usize> {
+                /// The model.
+                pub model: &'a M,
+                $(
+                    #[allow(missing_docs, reason = "the argument of the same name")]
+                    pub $arg: &'a [f64; N],
+                )*
+            }
+
+            impl<M: Programs<N>, const N: usize> Program for $call<'_, M, N> {
+                type Output = $output;
+                #[inline(always)]
+                fn run<K: Kernel>(self) -> $output {
+                    self.model.$method::<K>($(self.$arg),*)
+                }
+            }
+        )*};
+    }
+
+    calls! {
+        /// [`Programs::mass_matrix_with`].
+        MassMatrix: mass_matrix_with(q) -> [[f64; N]; N];
+        /// [`Programs::coriolis_matrix_with`].
+        CoriolisMatrix: coriolis_matrix_with(q, qd) -> [[f64; N]; N];
+        /// [`Programs::gravity_with`].
+        Gravity: gravity_with(q) -> [f64; N];
+        /// [`Programs::kinetic_energy_with`].
+        KineticEnergy: kinetic_energy_with(q, qd) -> f64;
+        /// [`Programs::potential_energy_with`].
+        PotentialEnergy: potential_energy_with(q) -> f64;
+        /// [`Programs::momentum_with`].
+        Momentum: momentum_with(q, qd) -> [f64; N];
+        /// [`Programs::beta_with`].
+        Beta: beta_with(q, qd) -> [f64; N];
+        /// [`Programs::nle_with`].
+        Nle: nle_with(q, qd) -> [f64; N];
+        /// [`Programs::inverse_dynamics_with`].
+        InverseDynamics: inverse_dynamics_with(q, qd, qdd) -> [f64; N];
+        /// [`Programs::mcgt_with`].
+        Mcgt: mcgt_with(q, qd) -> crate::Mcgt<N>;
+    }
 }
 
 /// Whether [`run`] uses [`Fused`] on this CPU.

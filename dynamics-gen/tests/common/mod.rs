@@ -6,9 +6,11 @@
 pub mod pinocchio;
 
 use approx::assert_relative_eq;
+use dynamics::kernel::{Kernel, Programs};
 use dynamics::{DynamicsModel, Mcgt};
 use dynamics_gen::RobotDescription;
 use dynamics_gen::function::{Function, FunctionKind};
+use dynamics_gen::fuse::Rounding;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -204,20 +206,27 @@ pub fn states<const N: usize>(
 pub struct Interpreted<const N: usize> {
     pipeline: dynamics_gen::Pipeline,
     sin_cos: fn(f64) -> (f64, f64),
+    rounding: Rounding,
 }
 
 impl<const N: usize> Interpreted<N> {
     /// Runs the generator's pipeline on `robot`.
     pub fn new(robot: &RobotDescription) -> Self {
-        Self::with_sin_cos(robot, f64::sin_cos)
+        Self::with_kernel(robot, f64::sin_cos, Rounding::Separate)
     }
 
-    /// As [`Interpreted::new`], with the sines and cosines of `sin_cos`.
-    pub fn with_sin_cos(robot: &RobotDescription, sin_cos: fn(f64) -> (f64, f64)) -> Self {
+    /// As [`Interpreted::new`], with the sines and cosines of `sin_cos` and the multiply–adds
+    /// rounded as `rounding` says.
+    pub fn with_kernel(
+        robot: &RobotDescription,
+        sin_cos: fn(f64) -> (f64, f64),
+        rounding: Rounding,
+    ) -> Self {
         assert_eq!(robot.dof(), N);
         Interpreted {
             pipeline: dynamics_gen::pipeline(robot).expect("derivable"),
             sin_cos,
+            rounding,
         }
     }
 
@@ -257,8 +266,14 @@ impl<const N: usize> Interpreted<N> {
         qd: &[f64; N],
         qdd: &[f64; N],
     ) -> Vec<f64> {
-        self.function(kind)
-            .eval_with(&self.pipeline.simplifier.symbols, q, qd, qdd, self.sin_cos)
+        self.function(kind).eval_with(
+            &self.pipeline.simplifier.symbols,
+            q,
+            qd,
+            qdd,
+            self.sin_cos,
+            self.rounding,
+        )
     }
 }
 
@@ -312,6 +327,42 @@ impl<const N: usize> DynamicsModel<N> for Interpreted<N> {
             g: v[2 * N * N..2 * N * N + N].try_into().expect("N values"),
             t: v[2 * N * N + N],
         }
+    }
+}
+
+/// A model's programs run with the kernel `K` on any CPU, behind the trait.
+pub struct WithKernel<'a, M, K>(pub &'a M, pub std::marker::PhantomData<K>);
+
+impl<M: Programs<N>, K: Kernel, const N: usize> DynamicsModel<N> for WithKernel<'_, M, K> {
+    fn mass_matrix(&self, q: &[f64; N]) -> [[f64; N]; N] {
+        self.0.mass_matrix_with::<K>(q)
+    }
+    fn coriolis_matrix(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N] {
+        self.0.coriolis_matrix_with::<K>(q, qd)
+    }
+    fn gravity(&self, q: &[f64; N]) -> [f64; N] {
+        self.0.gravity_with::<K>(q)
+    }
+    fn kinetic_energy(&self, q: &[f64; N], qd: &[f64; N]) -> f64 {
+        self.0.kinetic_energy_with::<K>(q, qd)
+    }
+    fn potential_energy(&self, q: &[f64; N]) -> f64 {
+        self.0.potential_energy_with::<K>(q)
+    }
+    fn momentum(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+        self.0.momentum_with::<K>(q, qd)
+    }
+    fn beta(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+        self.0.beta_with::<K>(q, qd)
+    }
+    fn nle(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+        self.0.nle_with::<K>(q, qd)
+    }
+    fn inverse_dynamics(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+        self.0.inverse_dynamics_with::<K>(q, qd, qdd)
+    }
+    fn mcgt(&self, q: &[f64; N], qd: &[f64; N]) -> Mcgt<N> {
+        self.0.mcgt_with::<K>(q, qd)
     }
 }
 

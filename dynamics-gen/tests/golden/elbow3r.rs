@@ -22,18 +22,24 @@ impl Elbow3R {
     /// Number of joints.
     pub const DOF: usize = 3;
 }
-impl ::dynamics::DynamicsModel<3> for Elbow3R {
-    /// 6 adds, 7 muls, 2 sin_cos; closed.
-    #[inline]
-    fn mass_matrix(&self, q: &[f64; 3]) -> [[f64; 3]; 3] {
-        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2([q[1], q[2]]);
-        let c23 = c2 * c3 - s2 * s3;
-        let t1 = c3 * 0.5 + 0.2791666666666667;
+impl ::dynamics::kernel::Programs<3> for Elbow3R {
+    /// The program of [`DynamicsModel::mass_matrix`](::dynamics::DynamicsModel::mass_matrix), its multiply–adds rounded by `K`.
+    #[inline(always)]
+    fn mass_matrix_with<K: ::dynamics::kernel::Kernel>(
+        &self,
+        q: &[f64; 3],
+    ) -> [[f64; 3]; 3] {
+        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2_with::<K>([q[1], q[2]]);
+        let c23 = K::mul_add(-s2, s3, c2 * c3);
+        let t1 = K::mul_add(c3, 0.5, 0.2791666666666667);
         [
             [
                 ::dynamics::hint::opaque(
-                    c2 * (c2 * 2.058333333333333 + c23)
-                        + (c23 * (c23 * 0.25416666666666665) + 0.375),
+                    K::mul_add(
+                        c2,
+                        K::mul_add(c2, 2.058333333333333, c23),
+                        K::mul_add(c23, c23 * 0.25416666666666665, 0.375),
+                    ),
                 ),
                 0.0,
                 0.0,
@@ -42,123 +48,191 @@ impl ::dynamics::DynamicsModel<3> for Elbow3R {
             [0.0, ::dynamics::hint::opaque(t1), 0.2791666666666667],
         ]
     }
-    /// 7 adds, 18 muls, 2 sin_cos; closed.
-    #[inline]
-    fn coriolis_matrix(&self, q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
-        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2([q[1], q[2]]);
+    /// The program of [`DynamicsModel::coriolis_matrix`](::dynamics::DynamicsModel::coriolis_matrix), its multiply–adds rounded by `K`.
+    #[inline(always)]
+    fn coriolis_matrix_with<K: ::dynamics::kernel::Kernel>(
+        &self,
+        q: &[f64; 3],
+        qd: &[f64; 3],
+    ) -> [[f64; 3]; 3] {
+        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2_with::<K>([q[1], q[2]]);
         let qd1 = qd[0];
         let qd2 = qd[1];
         let qd3 = qd[2];
-        let c23 = c2 * c3 - s2 * s3;
-        let t1 = (s2 * c3 + c2 * s3) * (c2 * 0.5 + c23 * 0.25416666666666665);
-        let t2 = s2 * (c2 * 2.058333333333333 + c23 * 0.5) + t1;
+        let c23 = K::mul_add(-s2, s3, c2 * c3);
+        let t1 = K::mul_add(c2, s3, s2 * c3)
+            * K::mul_add(c23, 0.25416666666666665, c2 * 0.5);
+        let t2 = K::mul_add(s2, K::mul_add(c23, 0.5, c2 * 2.058333333333333), t1);
         let t3 = t2 * qd1;
         let t4 = t1 * qd1;
         let t5 = s3 * 0.5;
         [
-            [-(qd2 * t2 + t1 * qd3), -t3, -t4],
+            [-K::mul_add(t1, qd3, qd2 * t2), -t3, -t4],
             [t3, -(qd3 * t5), -(t5 * (qd2 + qd3))],
             [t4, qd2 * t5, 0.0],
         ]
     }
-    /// 2 adds, 4 muls, 2 sin_cos; closed.
-    #[inline]
-    fn gravity(&self, q: &[f64; 3]) -> [f64; 3] {
-        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2([q[1], q[2]]);
-        let t1 = (c2 * c3 - s2 * s3) * 9.81;
-        [0.0, ::dynamics::hint::opaque(c2 * 49.05 + t1), ::dynamics::hint::opaque(t1)]
+    /// The program of [`DynamicsModel::gravity`](::dynamics::DynamicsModel::gravity), its multiply–adds rounded by `K`.
+    #[inline(always)]
+    fn gravity_with<K: ::dynamics::kernel::Kernel>(&self, q: &[f64; 3]) -> [f64; 3] {
+        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2_with::<K>([q[1], q[2]]);
+        let t1 = K::mul_add(-s2, s3, c2 * c3) * 9.81;
+        [
+            0.0,
+            ::dynamics::hint::opaque(K::mul_add(c2, 49.05, t1)),
+            ::dynamics::hint::opaque(t1),
+        ]
     }
-    /// 9 adds, 15 muls, 2 sin_cos; closed.
-    #[inline]
-    fn kinetic_energy(&self, q: &[f64; 3], qd: &[f64; 3]) -> f64 {
-        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2([q[1], q[2]]);
+    /// The program of [`DynamicsModel::kinetic_energy`](::dynamics::DynamicsModel::kinetic_energy), its multiply–adds rounded by `K`.
+    #[inline(always)]
+    fn kinetic_energy_with<K: ::dynamics::kernel::Kernel>(
+        &self,
+        q: &[f64; 3],
+        qd: &[f64; 3],
+    ) -> f64 {
+        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2_with::<K>([q[1], q[2]]);
         let qd1 = qd[0];
         let qd2 = qd[1];
         let qd3 = qd[2];
         let t1 = c3 * 0.5;
-        let c23 = c3 * c2 - s2 * s3;
-        qd2 * (qd2 * (t1 + 1.19375) + qd3 * (t1 + 0.2791666666666667))
-            + (qd1
-                * (qd1
-                    * (c2 * (c2 * 1.0291666666666666 + 0.5 * c23)
-                        + (c23 * (c23 * 0.12708333333333333) + 0.1875)))
-                + qd3 * (qd3 * 0.13958333333333334))
+        let c23 = K::mul_add(-s2, s3, c3 * c2);
+        K::mul_add(
+            qd2,
+            K::mul_add(qd3, t1 + 0.2791666666666667, qd2 * (t1 + 1.19375)),
+            K::mul_add(
+                qd3,
+                qd3 * 0.13958333333333334,
+                qd1
+                    * (qd1
+                        * K::mul_add(
+                            c2,
+                            K::mul_add(0.5, c23, c2 * 1.0291666666666666),
+                            K::mul_add(c23, c23 * 0.12708333333333333, 0.1875),
+                        )),
+            ),
+        )
     }
-    /// 3 adds, 3 muls, 2 sin_cos; recursive.
-    #[inline]
-    fn potential_energy(&self, q: &[f64; 3]) -> f64 {
-        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2([q[1], q[2]]);
-        9.81 * (s2 * (5.0 + c3) + c2 * s3 + 11.25)
+    /// The program of [`DynamicsModel::potential_energy`](::dynamics::DynamicsModel::potential_energy), its multiply–adds rounded by `K`.
+    #[inline(always)]
+    fn potential_energy_with<K: ::dynamics::kernel::Kernel>(&self, q: &[f64; 3]) -> f64 {
+        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2_with::<K>([q[1], q[2]]);
+        9.81 * (K::mul_add(c2, s3, s2 * (5.0 + c3)) + 11.25)
     }
-    /// 8 adds, 12 muls, 2 sin_cos; closed.
-    #[inline]
-    fn momentum(&self, q: &[f64; 3], qd: &[f64; 3]) -> [f64; 3] {
-        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2([q[1], q[2]]);
+    /// The program of [`DynamicsModel::momentum`](::dynamics::DynamicsModel::momentum), its multiply–adds rounded by `K`.
+    #[inline(always)]
+    fn momentum_with<K: ::dynamics::kernel::Kernel>(
+        &self,
+        q: &[f64; 3],
+        qd: &[f64; 3],
+    ) -> [f64; 3] {
+        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2_with::<K>([q[1], q[2]]);
         let qd1 = qd[0];
         let qd2 = qd[1];
         let qd3 = qd[2];
-        let c23 = c2 * c3 - s2 * s3;
-        let t1 = c3 * 0.5 + 0.2791666666666667;
+        let c23 = K::mul_add(-s2, s3, c2 * c3);
+        let t1 = K::mul_add(c3, 0.5, 0.2791666666666667);
         [
             ::dynamics::hint::opaque(
                 qd1
-                    * (c2 * (c2 * 2.058333333333333 + c23)
-                        + (c23 * (c23 * 0.25416666666666665) + 0.375)),
+                    * K::mul_add(
+                        c2,
+                        K::mul_add(c2, 2.058333333333333, c23),
+                        K::mul_add(c23, c23 * 0.25416666666666665, 0.375),
+                    ),
             ),
-            ::dynamics::hint::opaque(qd2 * (c3 + 2.3875) + qd3 * t1),
-            ::dynamics::hint::opaque(qd2 * t1 + qd3 * 0.2791666666666667),
+            ::dynamics::hint::opaque(K::mul_add(qd3, t1, qd2 * (c3 + 2.3875))),
+            ::dynamics::hint::opaque(K::mul_add(qd3, 0.2791666666666667, qd2 * t1)),
         ]
     }
-    /// 10 adds, 20 muls, 2 sin_cos; closed.
-    #[inline]
-    fn beta(&self, q: &[f64; 3], qd: &[f64; 3]) -> [f64; 3] {
-        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2([q[1], q[2]]);
+    /// The program of [`DynamicsModel::beta`](::dynamics::DynamicsModel::beta), its multiply–adds rounded by `K`.
+    #[inline(always)]
+    fn beta_with<K: ::dynamics::kernel::Kernel>(
+        &self,
+        q: &[f64; 3],
+        qd: &[f64; 3],
+    ) -> [f64; 3] {
+        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2_with::<K>([q[1], q[2]]);
         let qd1 = qd[0];
         let qd2 = qd[1];
         let qd3 = qd[2];
-        let c23 = c2 * c3 - s2 * s3;
-        let t1 = (s2 * c3 + c2 * s3) * (c2 * 0.5 + c23 * 0.25416666666666665);
+        let c23 = K::mul_add(-s2, s3, c2 * c3);
+        let t1 = K::mul_add(c2, s3, s2 * c3)
+            * K::mul_add(c23, 0.25416666666666665, c2 * 0.5);
         let t2 = c23 * 9.81;
         let t3 = s3 * 0.5;
         [
             0.0,
             ::dynamics::hint::opaque(
-                qd1 * (qd1 * (s2 * (c2 * 2.058333333333333 + c23 * 0.5) + t1))
-                    + (c2 * 49.05 + t2),
+                K::mul_add(
+                    qd1,
+                    qd1
+                        * K::mul_add(
+                            s2,
+                            K::mul_add(c23, 0.5, c2 * 2.058333333333333),
+                            t1,
+                        ),
+                    K::mul_add(c2, 49.05, t2),
+                ),
             ),
             ::dynamics::hint::opaque(
-                qd2 * (qd2 * t3 + t3 * qd3) + (t2 + qd1 * (qd1 * t1)),
+                K::mul_add(
+                    qd2,
+                    K::mul_add(t3, qd3, qd2 * t3),
+                    K::mul_add(qd1, qd1 * t1, t2),
+                ),
             ),
         ]
     }
-    /// 15 adds, 28 muls, 2 sin_cos; Cq̇ + g (C closed, g closed).
-    #[inline]
-    fn nle(&self, q: &[f64; 3], qd: &[f64; 3]) -> [f64; 3] {
-        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2([q[1], q[2]]);
+    /// The program of [`DynamicsModel::nle`](::dynamics::DynamicsModel::nle), its multiply–adds rounded by `K`.
+    #[inline(always)]
+    fn nle_with<K: ::dynamics::kernel::Kernel>(
+        &self,
+        q: &[f64; 3],
+        qd: &[f64; 3],
+    ) -> [f64; 3] {
+        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2_with::<K>([q[1], q[2]]);
         let qd1 = qd[0];
         let qd2 = qd[1];
         let qd3 = qd[2];
-        let c23 = c2 * c3 - s2 * s3;
-        let t1 = (s2 * c3 + c2 * s3) * (c2 * 0.5 + c23 * 0.25416666666666665);
-        let t2 = s2 * (c2 * 2.058333333333333 + c23 * 0.5) + t1;
+        let c23 = K::mul_add(-s2, s3, c2 * c3);
+        let t1 = K::mul_add(c2, s3, s2 * c3)
+            * K::mul_add(c23, 0.25416666666666665, c2 * 0.5);
+        let t2 = K::mul_add(s2, K::mul_add(c23, 0.5, c2 * 2.058333333333333), t1);
         let t3 = t2 * qd1;
         let t4 = t1 * qd1;
         let t5 = c23 * 9.81;
         let t6 = s3 * 0.5;
         [
             ::dynamics::hint::opaque(
-                -((qd2 * t2 + t1 * qd3) * qd1 + qd2 * t3 + qd3 * t4),
+                -K::mul_add(
+                    qd3,
+                    t4,
+                    K::mul_add(qd2, t3, K::mul_add(t1, qd3, qd2 * t2) * qd1),
+                ),
             ),
             ::dynamics::hint::opaque(
-                c2 * 49.05 + t5 + qd1 * t3 - qd2 * (qd3 * t6) - qd3 * (t6 * (qd2 + qd3)),
+                K::mul_add(
+                    -qd3,
+                    t6 * (qd2 + qd3),
+                    K::mul_add(
+                        -qd2,
+                        qd3 * t6,
+                        K::mul_add(qd1, t3, K::mul_add(c2, 49.05, t5)),
+                    ),
+                ),
             ),
-            ::dynamics::hint::opaque(t5 + qd1 * t4 + qd2 * (qd2 * t6)),
+            ::dynamics::hint::opaque(K::mul_add(qd2, qd2 * t6, K::mul_add(qd1, t4, t5))),
         ]
     }
-    /// 25 adds, 36 muls, 2 sin_cos; Mq̈ + Cq̇ + g (M closed, C closed, g closed).
-    #[inline]
-    fn inverse_dynamics(&self, q: &[f64; 3], qd: &[f64; 3], qdd: &[f64; 3]) -> [f64; 3] {
-        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2([q[1], q[2]]);
+    /// The program of [`DynamicsModel::inverse_dynamics`](::dynamics::DynamicsModel::inverse_dynamics), its multiply–adds rounded by `K`.
+    #[inline(always)]
+    fn inverse_dynamics_with<K: ::dynamics::kernel::Kernel>(
+        &self,
+        q: &[f64; 3],
+        qd: &[f64; 3],
+        qdd: &[f64; 3],
+    ) -> [f64; 3] {
+        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2_with::<K>([q[1], q[2]]);
         let qd1 = qd[0];
         let qd2 = qd[1];
         let qd3 = qd[2];
@@ -166,44 +240,78 @@ impl ::dynamics::DynamicsModel<3> for Elbow3R {
         let qdd2 = qdd[1];
         let qdd3 = qdd[2];
         let t1 = c2 * 2.058333333333333;
-        let c23 = c2 * c3 - s2 * s3;
+        let c23 = K::mul_add(-s2, s3, c2 * c3);
         let t2 = c23 * 0.25416666666666665;
-        let t3 = (s2 * c3 + c2 * s3) * (c2 * 0.5 + t2);
-        let t4 = s2 * (t1 + c23 * 0.5) + t3;
+        let t3 = K::mul_add(c2, s3, s2 * c3) * K::mul_add(c2, 0.5, t2);
+        let t4 = K::mul_add(s2, K::mul_add(c23, 0.5, t1), t3);
         let t5 = t4 * qd1;
         let t6 = t3 * qd1;
         let t7 = c23 * 9.81;
         let t8 = s3 * 0.5;
-        let t9 = c3 * 0.5 + 0.2791666666666667;
+        let t9 = K::mul_add(c3, 0.5, 0.2791666666666667);
         [
             ::dynamics::hint::opaque(
-                -((qd2 * t4 + t3 * qd3) * qd1 + qd2 * t5 + qd3 * t6
-                    - (c2 * (t1 + c23) + (c23 * t2 + 0.375)) * qdd1),
+                -K::mul_add(
+                    -K::mul_add(c2, t1 + c23, K::mul_add(c23, t2, 0.375)),
+                    qdd1,
+                    K::mul_add(
+                        qd3,
+                        t6,
+                        K::mul_add(qd2, t5, K::mul_add(t3, qd3, qd2 * t4) * qd1),
+                    ),
+                ),
             ),
             ::dynamics::hint::opaque(
-                c2 * 49.05 + t7 + qd1 * t5 - qd2 * (qd3 * t8) - qd3 * (t8 * (qd2 + qd3))
-                    + qdd2 * (c3 + 2.3875) + qdd3 * t9,
+                K::mul_add(
+                    qdd3,
+                    t9,
+                    K::mul_add(
+                        qdd2,
+                        c3 + 2.3875,
+                        K::mul_add(
+                            -qd3,
+                            t8 * (qd2 + qd3),
+                            K::mul_add(
+                                -qd2,
+                                qd3 * t8,
+                                K::mul_add(qd1, t5, K::mul_add(c2, 49.05, t7)),
+                            ),
+                        ),
+                    ),
+                ),
             ),
             ::dynamics::hint::opaque(
-                t7 + qd1 * t6 + qd2 * (qd2 * t8) + qdd2 * t9 + qdd3 * 0.2791666666666667,
+                K::mul_add(
+                    qdd3,
+                    0.2791666666666667,
+                    K::mul_add(
+                        qdd2,
+                        t9,
+                        K::mul_add(qd2, qd2 * t8, K::mul_add(qd1, t6, t7)),
+                    ),
+                ),
             ),
         ]
     }
-    /// 16 adds, 32 muls, 2 sin_cos; M closed, C closed, g closed, T ½q̇ᵀMq̇ (M closed).
-    #[inline]
-    fn mcgt(&self, q: &[f64; 3], qd: &[f64; 3]) -> ::dynamics::Mcgt<3> {
-        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2([q[1], q[2]]);
+    /// The program of [`DynamicsModel::mcgt`](::dynamics::DynamicsModel::mcgt), its multiply–adds rounded by `K`.
+    #[inline(always)]
+    fn mcgt_with<K: ::dynamics::kernel::Kernel>(
+        &self,
+        q: &[f64; 3],
+        qd: &[f64; 3],
+    ) -> ::dynamics::Mcgt<3> {
+        let ([s2, s3], [c2, c3]) = ::dynamics::trig::sin_cos2_with::<K>([q[1], q[2]]);
         let qd1 = qd[0];
         let qd2 = qd[1];
         let qd3 = qd[2];
         let t1 = c2 * 2.058333333333333;
-        let c23 = c2 * c3 - s2 * s3;
+        let c23 = K::mul_add(-s2, s3, c2 * c3);
         let t2 = c23 * 0.25416666666666665;
-        let t3 = c2 * (t1 + c23) + (c23 * t2 + 0.375);
+        let t3 = K::mul_add(c2, t1 + c23, K::mul_add(c23, t2, 0.375));
         let t4 = c3 + 2.3875;
-        let t5 = c3 * 0.5 + 0.2791666666666667;
-        let t6 = (s2 * c3 + c2 * s3) * (t2 + c2 * 0.5);
-        let t7 = s2 * (t1 + c23 * 0.5) + t6;
+        let t5 = K::mul_add(c3, 0.5, 0.2791666666666667);
+        let t6 = K::mul_add(c2, s3, s2 * c3) * K::mul_add(c2, 0.5, t2);
+        let t7 = K::mul_add(s2, K::mul_add(c23, 0.5, t1), t6);
         let t8 = t7 * qd1;
         let t9 = t6 * qd1;
         let t10 = s3 * 0.5;
@@ -211,13 +319,110 @@ impl ::dynamics::DynamicsModel<3> for Elbow3R {
         ::dynamics::Mcgt {
             m: [[t3, 0.0, 0.0], [0.0, t4, t5], [0.0, t5, 0.2791666666666667]],
             c: [
-                [-(qd2 * t7 + t6 * qd3), -t8, -t9],
+                [-K::mul_add(t6, qd3, qd2 * t7), -t8, -t9],
                 [t8, -(qd3 * t10), -(t10 * (qd2 + qd3))],
                 [t9, qd2 * t10, 0.0],
             ],
-            g: [0.0, c2 * 49.05 + t11, t11],
-            t: qd1 * (qd1 * (t3 * 0.5)) + qd2 * (qd2 * (t4 * 0.5) + t5 * qd3)
-                + qd3 * (qd3 * 0.13958333333333334),
+            g: [0.0, K::mul_add(c2, 49.05, t11), t11],
+            t: K::mul_add(
+                qd3,
+                qd3 * 0.13958333333333334,
+                K::mul_add(
+                    qd2,
+                    K::mul_add(t5, qd3, qd2 * (t4 * 0.5)),
+                    qd1 * (qd1 * (t3 * 0.5)),
+                ),
+            ),
         }
+    }
+}
+impl ::dynamics::DynamicsModel<3> for Elbow3R {
+    /// 6 adds, 7 muls, 2 sin_cos; closed; 5 multiply–adds.
+    #[inline]
+    fn mass_matrix(&self, q: &[f64; 3]) -> [[f64; 3]; 3] {
+        ::dynamics::kernel::run(::dynamics::kernel::calls::MassMatrix {
+            model: self,
+            q,
+        })
+    }
+    /// 7 adds, 18 muls, 2 sin_cos; closed; 6 multiply–adds.
+    #[inline]
+    fn coriolis_matrix(&self, q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
+        ::dynamics::kernel::run(::dynamics::kernel::calls::CoriolisMatrix {
+            model: self,
+            q,
+            qd,
+        })
+    }
+    /// 2 adds, 4 muls, 2 sin_cos; closed; 2 multiply–adds.
+    #[inline]
+    fn gravity(&self, q: &[f64; 3]) -> [f64; 3] {
+        ::dynamics::kernel::run(::dynamics::kernel::calls::Gravity {
+            model: self,
+            q,
+        })
+    }
+    /// 9 adds, 15 muls, 2 sin_cos; closed; 7 multiply–adds.
+    #[inline]
+    fn kinetic_energy(&self, q: &[f64; 3], qd: &[f64; 3]) -> f64 {
+        ::dynamics::kernel::run(::dynamics::kernel::calls::KineticEnergy {
+            model: self,
+            q,
+            qd,
+        })
+    }
+    /// 3 adds, 3 muls, 2 sin_cos; recursive; 1 multiply–adds.
+    #[inline]
+    fn potential_energy(&self, q: &[f64; 3]) -> f64 {
+        ::dynamics::kernel::run(::dynamics::kernel::calls::PotentialEnergy {
+            model: self,
+            q,
+        })
+    }
+    /// 8 adds, 12 muls, 2 sin_cos; closed; 7 multiply–adds.
+    #[inline]
+    fn momentum(&self, q: &[f64; 3], qd: &[f64; 3]) -> [f64; 3] {
+        ::dynamics::kernel::run(::dynamics::kernel::calls::Momentum {
+            model: self,
+            q,
+            qd,
+        })
+    }
+    /// 10 adds, 20 muls, 2 sin_cos; closed; 10 multiply–adds.
+    #[inline]
+    fn beta(&self, q: &[f64; 3], qd: &[f64; 3]) -> [f64; 3] {
+        ::dynamics::kernel::run(::dynamics::kernel::calls::Beta {
+            model: self,
+            q,
+            qd,
+        })
+    }
+    /// 15 adds, 28 muls, 2 sin_cos; Cq̇ + g (C closed, g closed); 14 multiply–adds.
+    #[inline]
+    fn nle(&self, q: &[f64; 3], qd: &[f64; 3]) -> [f64; 3] {
+        ::dynamics::kernel::run(::dynamics::kernel::calls::Nle {
+            model: self,
+            q,
+            qd,
+        })
+    }
+    /// 25 adds, 36 muls, 2 sin_cos; Mq̈ + Cq̇ + g (M closed, C closed, g closed); 22 multiply–adds.
+    #[inline]
+    fn inverse_dynamics(&self, q: &[f64; 3], qd: &[f64; 3], qdd: &[f64; 3]) -> [f64; 3] {
+        ::dynamics::kernel::run(::dynamics::kernel::calls::InverseDynamics {
+            model: self,
+            q,
+            qd,
+            qdd,
+        })
+    }
+    /// 16 adds, 32 muls, 2 sin_cos; M closed, C closed, g closed, T ½q̇ᵀMq̇ (M closed); 13 multiply–adds.
+    #[inline]
+    fn mcgt(&self, q: &[f64; 3], qd: &[f64; 3]) -> ::dynamics::Mcgt<3> {
+        ::dynamics::kernel::run(::dynamics::kernel::calls::Mcgt {
+            model: self,
+            q,
+            qd,
+        })
     }
 }
