@@ -2,7 +2,6 @@
 //! and the velocity of a point fixed to a body per unit joint rate. Allocation-free.
 
 use super::{Chain, ChainJoint, JointType, Transform};
-use crate::kernel::{Kernel, Separate};
 
 /// One joint at one configuration, in the base frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -17,16 +16,7 @@ pub struct JointPose {
 
 /// Walks the chain at joint positions `q` (\[rad\] or \[m\]), calling `visit(i, joint, body)`
 /// with each joint's pose and the pose of the body it moves, base to tip.
-pub fn walk(joints: &[ChainJoint], q: &[f64], visit: impl FnMut(usize, JointPose, &Transform)) {
-    walk_with::<Separate>(joints, q, visit);
-}
-
-/// [`walk`] with the sines and cosines of the kernel `K`.
-pub fn walk_with<K: Kernel>(
-    joints: &[ChainJoint],
-    q: &[f64],
-    mut visit: impl FnMut(usize, JointPose, &Transform),
-) {
+pub fn walk(joints: &[ChainJoint], q: &[f64], mut visit: impl FnMut(usize, JointPose, &Transform)) {
     let mut body = Transform::IDENTITY;
     for (i, (joint, &q)) in joints.iter().zip(q).enumerate() {
         let frame = body.compose(&joint.placement);
@@ -35,7 +25,7 @@ pub fn walk_with<K: Kernel>(
             origin: frame.translation,
             joint_type: joint.joint_type,
         };
-        body = frame.compose(&joint.motion_with::<K>(q));
+        body = frame.compose(&joint.motion(q));
         visit(i, pose, &body);
     }
 }

@@ -101,15 +101,10 @@ impl ChainJoint {
     /// q + offset about the axis (Rodrigues, R = u uᵀ + (1 − u uᵀ) cos θ + \[u\]× sin θ), or a
     /// translation along it.
     pub fn motion(&self, q: f64) -> Transform {
-        self.motion_with::<crate::kernel::Separate>(q)
-    }
-
-    /// [`ChainJoint::motion`] with the sine and cosine of the kernel `K`.
-    pub fn motion_with<K: crate::kernel::Kernel>(&self, q: f64) -> Transform {
         let u = self.axis;
         match self.joint_type {
             JointType::Revolute => {
-                let (s, c) = crate::trig::sin_cos_with::<K>(q + self.offset);
+                let (s, c) = crate::trig::sin_cos(q + self.offset);
                 let k = 1.0 - c;
                 let cross = [[0.0, -u[2], u[1]], [u[2], 0.0, -u[0]], [-u[1], u[0], 0.0]];
                 Transform {

@@ -9,7 +9,6 @@ use super::kinematics::{LinkPose, link_poses, link_velocities};
 use super::spatial::{Force, Motion, Vec3};
 use super::{NewtonEulerError, coriolis, crba, energy, modified, momentum, rnea};
 use crate::chain::{ChainJoint, joints_of};
-use crate::kernel::{self, Fused, Separate};
 
 /// The dynamics of an n-joint DH chain, n known at run time. Every method checks the length
 /// of its arguments and returns [`NewtonEulerError::Length`] rather than panicking.
@@ -167,12 +166,7 @@ impl DynamicNewtonEuler {
     fn poses(&self, q: &[f64]) -> Result<Vec<LinkPose>, NewtonEulerError> {
         self.check("q", q)?;
         let mut poses = vec![LinkPose::default(); self.dof()];
-        // The sines and cosines of the kernel `NewtonEuler<N>` runs with, for its bits.
-        if kernel::fused() {
-            link_poses::<Fused>(&self.chain, q, &mut poses);
-        } else {
-            link_poses::<Separate>(&self.chain, q, &mut poses);
-        }
+        link_poses(&self.chain, q, &mut poses);
         Ok(poses)
     }
 

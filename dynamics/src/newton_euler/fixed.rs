@@ -5,7 +5,6 @@ use super::kinematics::{LinkPose, link_poses, link_velocities};
 use super::spatial::{Force, Motion};
 use super::{coriolis, crba, energy, modified, momentum, rnea};
 use crate::chain::Chain;
-use crate::kernel::{self, Fused, Kernel, Programs, Separate, calls};
 use crate::model::{DynamicsModel, Mcgt};
 
 /// The dynamics of an N-joint DH chain computed numerically by Newton–Euler recursions:
@@ -55,12 +54,7 @@ impl<const N: usize> NewtonEuler<N> {
         v: &[f64; N],
         qdd: &[f64; N],
     ) -> [f64; N] {
-        // The sines and cosines of the kernel the other methods run with.
-        let poses = if kernel::fused() {
-            self.poses::<Fused>(q)
-        } else {
-            self.poses::<Separate>(q)
-        };
+        let poses = self.poses(q);
         let mut forces = [Force::ZERO; N];
         let mut tau = [0.0; N];
         modified::modified_newton_euler(
@@ -75,9 +69,9 @@ impl<const N: usize> NewtonEuler<N> {
         tau
     }
 
-    fn poses<K: Kernel>(&self, q: &[f64; N]) -> [LinkPose; N] {
+    fn poses(&self, q: &[f64; N]) -> [LinkPose; N] {
         let mut poses = [LinkPose::default(); N];
-        link_poses::<K>(&self.chain.joints, q, &mut poses);
+        link_poses(&self.chain.joints, q, &mut poses);
         poses
     }
 
@@ -98,63 +92,55 @@ impl<const N: usize> NewtonEuler<N> {
     }
 }
 
-/// The recursions written once for any kernel: only their sines and cosines depend on it. The
-/// [`DynamicsModel`] methods run them through [`kernel::run`], as the generated models do, so
-/// that both paths use the CPU alike.
-impl<const N: usize> Programs<N> for NewtonEuler<N> {
-    fn mass_matrix_with<K: Kernel>(&self, q: &[f64; N]) -> [[f64; N]; N] {
+impl<const N: usize> DynamicsModel<N> for NewtonEuler<N> {
+    fn mass_matrix(&self, q: &[f64; N]) -> [[f64; N]; N] {
         let mut m = [[0.0; N]; N];
-        crba::mass_matrix(&self.poses::<K>(q), m.as_flattened_mut());
+        crba::mass_matrix(&self.poses(q), m.as_flattened_mut());
         m
     }
 
-    fn coriolis_matrix_with<K: Kernel>(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N] {
-        let poses = self.poses::<K>(q);
+    fn coriolis_matrix(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N] {
+        let poses = self.poses(q);
         let mut c = [[0.0; N]; N];
         coriolis::coriolis_matrix(&poses, &Self::velocities(&poses, qd), c.as_flattened_mut());
         c
     }
 
-    fn gravity_with<K: Kernel>(&self, q: &[f64; N]) -> [f64; N] {
+    fn gravity(&self, q: &[f64; N]) -> [f64; N] {
         let mut g = [0.0; N];
-        rnea::gravity(&self.poses::<K>(q), self.chain.gravity, &mut g);
+        rnea::gravity(&self.poses(q), self.chain.gravity, &mut g);
         g
     }
 
-    fn kinetic_energy_with<K: Kernel>(&self, q: &[f64; N], qd: &[f64; N]) -> f64 {
-        let poses = self.poses::<K>(q);
+    fn kinetic_energy(&self, q: &[f64; N], qd: &[f64; N]) -> f64 {
+        let poses = self.poses(q);
         energy::kinetic_energy(&poses, &Self::velocities(&poses, qd))
     }
 
-    fn potential_energy_with<K: Kernel>(&self, q: &[f64; N]) -> f64 {
-        energy::potential_energy(&self.poses::<K>(q), self.chain.gravity)
+    fn potential_energy(&self, q: &[f64; N]) -> f64 {
+        energy::potential_energy(&self.poses(q), self.chain.gravity)
     }
 
     /// C q̇ + g by the recursive Newton–Euler algorithm with q̈ = 0, O(n).
-    fn nle_with<K: Kernel>(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
-        self.inverse_dynamics_with::<K>(q, qd, &[0.0; N])
+    fn nle(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+        self.inverse_dynamics(q, qd, &[0.0; N])
     }
 
     /// τ = M q̈ + C q̇ + g by the recursive Newton–Euler algorithm, O(n).
-    fn inverse_dynamics_with<K: Kernel>(
-        &self,
-        q: &[f64; N],
-        qd: &[f64; N],
-        qdd: &[f64; N],
-    ) -> [f64; N] {
-        let poses = self.poses::<K>(q);
+    fn inverse_dynamics(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+        let poses = self.poses(q);
         let mut forces = [Force::ZERO; N];
         let mut tau = [0.0; N];
         rnea::inverse_dynamics(&poses, qd, qdd, self.chain.gravity, &mut forces, &mut tau);
         tau
     }
 
-    fn momentum_with<K: Kernel>(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
-        Self::momentum_and_coriolis_transpose(&self.poses::<K>(q), qd).0
+    fn momentum(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+        Self::momentum_and_coriolis_transpose(&self.poses(q), qd).0
     }
 
-    fn beta_with<K: Kernel>(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
-        let poses = self.poses::<K>(q);
+    fn beta(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+        let poses = self.poses(q);
         let (_, ct_qd) = Self::momentum_and_coriolis_transpose(&poses, qd);
         let mut beta = [0.0; N];
         rnea::gravity(&poses, self.chain.gravity, &mut beta);
@@ -164,8 +150,8 @@ impl<const N: usize> Programs<N> for NewtonEuler<N> {
         beta
     }
 
-    fn mcgt_with<K: Kernel>(&self, q: &[f64; N], qd: &[f64; N]) -> Mcgt<N> {
-        let poses = self.poses::<K>(q);
+    fn mcgt(&self, q: &[f64; N], qd: &[f64; N]) -> Mcgt<N> {
+        let poses = self.poses(q);
         let velocities = Self::velocities(&poses, qd);
         let mut out = Mcgt {
             m: [[0.0; N]; N],
@@ -177,45 +163,5 @@ impl<const N: usize> Programs<N> for NewtonEuler<N> {
         coriolis::coriolis_matrix(&poses, &velocities, out.c.as_flattened_mut());
         rnea::gravity(&poses, self.chain.gravity, &mut out.g);
         out
-    }
-}
-
-impl<const N: usize> DynamicsModel<N> for NewtonEuler<N> {
-    fn mass_matrix(&self, q: &[f64; N]) -> [[f64; N]; N] {
-        kernel::run(calls::MassMatrix { model: self, q })
-    }
-    fn coriolis_matrix(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N] {
-        kernel::run(calls::CoriolisMatrix { model: self, q, qd })
-    }
-    fn gravity(&self, q: &[f64; N]) -> [f64; N] {
-        kernel::run(calls::Gravity { model: self, q })
-    }
-    fn kinetic_energy(&self, q: &[f64; N], qd: &[f64; N]) -> f64 {
-        kernel::run(calls::KineticEnergy { model: self, q, qd })
-    }
-    fn potential_energy(&self, q: &[f64; N]) -> f64 {
-        kernel::run(calls::PotentialEnergy { model: self, q })
-    }
-    /// C q̇ + g by the recursive Newton–Euler algorithm with q̈ = 0, O(n).
-    fn nle(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
-        kernel::run(calls::Nle { model: self, q, qd })
-    }
-    /// τ = M q̈ + C q̇ + g by the recursive Newton–Euler algorithm, O(n).
-    fn inverse_dynamics(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
-        kernel::run(calls::InverseDynamics {
-            model: self,
-            q,
-            qd,
-            qdd,
-        })
-    }
-    fn momentum(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
-        kernel::run(calls::Momentum { model: self, q, qd })
-    }
-    fn beta(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
-        kernel::run(calls::Beta { model: self, q, qd })
-    }
-    fn mcgt(&self, q: &[f64; N], qd: &[f64; N]) -> Mcgt<N> {
-        kernel::run(calls::Mcgt { model: self, q, qd })
     }
 }

@@ -3,9 +3,8 @@
 //! recursion over these.
 
 use super::spatial::{Motion, SpatialInertia, cross, dot, scale};
-use crate::chain::kinematics::walk_with;
+use crate::chain::kinematics::walk;
 use crate::chain::{ChainJoint, JointType, Transform};
-use crate::kernel::Kernel;
 
 /// Joint i and link i at one configuration q.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -19,9 +18,9 @@ pub(crate) struct LinkPose {
 }
 
 /// Fills `poses[i]` for every joint of `chain` at the joint positions `q` (\[rad\] or \[m\]).
-/// The three slices have the chain's length; the sines and cosines are the kernel `K`'s.
-pub(crate) fn link_poses<K: Kernel>(chain: &[ChainJoint], q: &[f64], poses: &mut [LinkPose]) {
-    walk_with::<K>(chain, q, |i, joint, body| {
+/// The three slices have the chain's length.
+pub(crate) fn link_poses(chain: &[ChainJoint], q: &[f64], poses: &mut [LinkPose]) {
+    walk(chain, q, |i, joint, body| {
         poses[i] = LinkPose {
             axis: match joint.joint_type {
                 JointType::Revolute => Motion {
