@@ -33,6 +33,13 @@ fn states<const N: usize>() -> Vec<State<N>> {
         .collect()
 }
 
+/// Keeps `value` observable without moving it: criterion's `b.iter` black-boxes a returned
+/// value by moving it, which copies a matrix right after the stores that wrote it.
+#[inline(always)]
+fn keep<T>(value: &T) {
+    black_box(value);
+}
+
 /// A quantity timed.
 #[derive(Clone, Copy)]
 enum Quantity {
@@ -88,42 +95,44 @@ fn bench_quantity<const N: usize>(
     };
     let id = BenchmarkId::new(quantity.id(), label);
     match quantity {
-        Quantity::M => group.bench_function(id, |b| b.iter(|| model.mass_matrix(&state().0))),
+        Quantity::M => {
+            group.bench_function(id, |b| b.iter(|| keep(&model.mass_matrix(&state().0))))
+        }
         Quantity::C => group.bench_function(id, |b| {
             b.iter(|| {
                 let (q, qd, _) = state();
-                model.coriolis_matrix(q, qd)
+                keep(&model.coriolis_matrix(q, qd));
             })
         }),
-        Quantity::G => group.bench_function(id, |b| b.iter(|| model.gravity(&state().0))),
+        Quantity::G => group.bench_function(id, |b| b.iter(|| keep(&model.gravity(&state().0)))),
         Quantity::T => group.bench_function(id, |b| {
             b.iter(|| {
                 let (q, qd, _) = state();
-                model.kinetic_energy(q, qd)
+                keep(&model.kinetic_energy(q, qd));
             })
         }),
         Quantity::Nle => group.bench_function(id, |b| {
             b.iter(|| {
                 let (q, qd, _) = state();
-                model.nle(q, qd)
+                keep(&model.nle(q, qd));
             })
         }),
         Quantity::Tau => group.bench_function(id, |b| {
             b.iter(|| {
                 let (q, qd, qdd) = state();
-                model.inverse_dynamics(q, qd, qdd)
+                keep(&model.inverse_dynamics(q, qd, qdd));
             })
         }),
         Quantity::Beta => group.bench_function(id, |b| {
             b.iter(|| {
                 let (q, qd, _) = state();
-                model.beta(q, qd)
+                keep(&model.beta(q, qd));
             })
         }),
         Quantity::Mcgt => group.bench_function(id, |b| {
             b.iter(|| {
                 let (q, qd, _) = state();
-                model.mcgt(q, qd)
+                keep(&model.mcgt(q, qd));
             })
         }),
     };
