@@ -145,7 +145,7 @@ pub mod calls {
     }
 }
 
-/// Whether [`run`] uses [`Fused`] on this CPU.
+/// Whether [`run`] uses [`Fused`] on this CPU (an x86-64 CPU with AVX and FMA).
 #[inline]
 #[must_use]
 pub fn fused() -> bool {
@@ -155,7 +155,7 @@ pub fn fused() -> bool {
     }
     #[cfg(all(not(target_feature = "fma"), target_arch = "x86_64", feature = "std"))]
     {
-        std::arch::is_x86_feature_detected!("fma")
+        std::arch::is_x86_feature_detected!("avx") && std::arch::is_x86_feature_detected!("fma")
     }
     #[cfg(all(
         not(target_feature = "fma"),
@@ -177,8 +177,8 @@ pub fn run<P: Program>(program: P) -> P::Output {
     {
         #[cfg(all(target_arch = "x86_64", feature = "std"))]
         if fused() {
-            // SAFETY: `fused()` detected FMA (and, with it, AVX and the operating system's
-            // support for its registers), all that `run_fused` is compiled for.
+            // SAFETY: `fused()` detected AVX and FMA (with the operating system's support for
+            // their registers), all that `run_fused` is compiled for.
             #[allow(
                 unsafe_code,
                 reason = "calling the copy compiled for FMA, after detecting it"
