@@ -155,16 +155,7 @@ pub fn expand_function(
     form: &str,
 ) -> (TokenStream, TokenStream) {
     let live = function.live();
-    let mut uses: BTreeMap<NodeId, usize> = BTreeMap::new();
-    for &id in &live {
-        if let Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) = function.dag.node(id) {
-            *uses.entry(a).or_default() += 1;
-            *uses.entry(b).or_default() += 1;
-        }
-    }
-    for v in function.outputs.values() {
-        *uses.entry(v.node).or_default() += 1;
-    }
+    let uses = function.uses(&live);
 
     let plan = LanePlan::new(function, &live);
     let mut body = Body {
@@ -310,7 +301,7 @@ pub fn expand_function(
             }
         };
         let node = function.dag.node(id);
-        let shared = uses.get(&id).copied().unwrap_or(0) > 1;
+        let shared = uses[id as usize] > 1;
         if !shared || matches!(node, Node::Const(_) | Node::Input(_) | Node::Trig { .. }) {
             continue;
         }

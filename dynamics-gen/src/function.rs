@@ -189,6 +189,21 @@ pub struct Function {
 }
 
 impl Function {
+    /// How many times each node (by index) is an operand of a live node (`live`) or an output.
+    pub fn uses(&self, live: &[NodeId]) -> Vec<usize> {
+        let mut uses = vec![0usize; self.dag.len()];
+        for &id in live {
+            if let Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) = self.dag.node(id) {
+                uses[a as usize] += 1;
+                uses[b as usize] += 1;
+            }
+        }
+        for v in self.outputs.values() {
+            uses[v.node as usize] += 1;
+        }
+        uses
+    }
+
     /// The live nodes (reachable from the outputs), in dependency order.
     pub fn live(&self) -> Vec<NodeId> {
         let mut live = vec![false; self.dag.len()];

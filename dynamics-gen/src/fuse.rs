@@ -41,16 +41,7 @@ pub fn multiply_adds(
     live: &[NodeId],
     lanes: &LanePlan,
 ) -> BTreeMap<NodeId, Operand> {
-    let mut uses = vec![0usize; function.dag.len()];
-    for &id in live {
-        if let Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) = function.dag.node(id) {
-            uses[a as usize] += 1;
-            uses[b as usize] += 1;
-        }
-    }
-    for v in function.outputs.values() {
-        uses[v.node as usize] += 1;
-    }
+    let uses = function.uses(live);
     let paired = lane_of(&lanes.pairs);
     let fusable = |id: NodeId| {
         matches!(function.dag.node(id), Node::Mul(..))
