@@ -21,6 +21,7 @@ mod paper_table;
 mod quadrature;
 mod recorded_logs;
 mod reliability;
+mod replay_cli;
 mod residuals;
 mod sensor;
 mod sweep;
