@@ -18,6 +18,7 @@ mod log_format;
 mod no_allocation;
 mod observer;
 mod paper_table;
+mod plant_friction;
 mod quadrature;
 mod recorded_logs;
 mod reliability;

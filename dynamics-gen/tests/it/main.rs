@@ -1,5 +1,6 @@
 //! The integration tests of `dynamics-gen`: one test binary, a module per topic.
 
+mod armature_reference;
 mod common;
 mod derivation;
 mod description_errors;

@@ -20,14 +20,15 @@ fn vector<const N: usize>(value: &Value) -> [f64; N] {
     numbers(value).try_into().expect("N numbers")
 }
 
-/// max |x − y| / max |y|.
+/// max |x − y| / max |y|; NaN if any `x` is NaN (`f64::max` would drop it, and a NaN
+/// output would pass every `error <= TOL`).
 pub fn relative_error(got: &[f64], want: &[f64]) -> f64 {
     assert_eq!(got.len(), want.len());
     let scale = want.iter().fold(0.0_f64, |m, y| m.max(y.abs()));
-    let worst = got
-        .iter()
-        .zip(want)
-        .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
+    let worst = got.iter().zip(want).fold(0.0_f64, |m, (x, y)| {
+        let d = (x - y).abs();
+        if d.is_nan() || d > m { d } else { m }
+    });
     worst / scale
 }
 
@@ -51,6 +52,74 @@ pub fn joints(reference: &Value) -> Vec<String> {
         .collect()
 }
 
+/// The quantities of [`assert_matches`], in its order: the name in messages and the key of
+/// the reference files.
+pub const QUANTITIES: [(&str, &str); 9] = [
+    ("M", "M"),
+    ("C", "C"),
+    ("g", "g"),
+    ("T", "T"),
+    ("U", "U"),
+    ("p", "p"),
+    ("β", "beta"),
+    ("nle", "nle"),
+    ("τ", "tau"),
+];
+
+/// One state of a reference file.
+pub struct State<'a, const N: usize> {
+    /// q.
+    pub q: [f64; N],
+    /// q̇.
+    pub qd: [f64; N],
+    /// q̈.
+    pub qdd: [f64; N],
+    /// The state as the file has it, with its quantities ([`entries`] reads them).
+    pub values: &'a Value,
+}
+
+/// The states of `reference`.
+pub fn states<const N: usize>(reference: &Value) -> Vec<State<'_, N>> {
+    reference["states"]
+        .as_array()
+        .expect("states")
+        .iter()
+        .map(|state| State {
+            q: vector::<N>(&state["q"]),
+            qd: vector::<N>(&state["qd"]),
+            qdd: vector::<N>(&state["qdd"]),
+            values: state,
+        })
+        .collect()
+}
+
+/// The numbers of `reference[key]`, flattened.
+pub fn entries(reference: &Value, key: &str) -> Vec<f64> {
+    numbers(&reference[key])
+}
+
+/// The relative errors ([`relative_error`]) of `model` against each state of `reference`,
+/// per state in the order of [`QUANTITIES`].
+pub fn errors<const N: usize>(model: &impl DynamicsModel<N>, reference: &Value) -> Vec<[f64; 9]> {
+    states::<N>(reference)
+        .into_iter()
+        .map(|State { q, qd, qdd, values }| {
+            let got: [Vec<f64>; 9] = [
+                model.mass_matrix(&q).as_flattened().to_vec(),
+                model.coriolis_matrix(&q, &qd).as_flattened().to_vec(),
+                model.gravity(&q).to_vec(),
+                vec![model.kinetic_energy(&q, &qd)],
+                vec![model.potential_energy(&q)],
+                model.momentum(&q, &qd).to_vec(),
+                model.beta(&q, &qd).to_vec(),
+                model.nle(&q, &qd).to_vec(),
+                model.inverse_dynamics(&q, &qd, &qdd).to_vec(),
+            ];
+            std::array::from_fn(|i| relative_error(&got[i], &numbers(&values[QUANTITIES[i].1])))
+        })
+        .collect()
+}
+
 /// `model` (called `name` in messages) against every state of `reference`: M, C entry by
 /// entry (Pinocchio's `computeCoriolisMatrix` is the Christoffel factorization), g, T, U, p,
 /// β, C q̇ + g and τ, each within [`TOL`].
@@ -59,33 +128,12 @@ pub fn assert_matches<const N: usize>(
     model: &impl DynamicsModel<N>,
     reference: &Value,
 ) {
-    let states = reference["states"].as_array().expect("states");
-    assert!(states.len() >= 5, "{name}: at least five reference states");
-    for (k, state) in states.iter().enumerate() {
-        let (q, qd, qdd) = (
-            vector::<N>(&state["q"]),
-            vector::<N>(&state["qd"]),
-            vector::<N>(&state["qdd"]),
-        );
-        let checks: [(&str, Vec<f64>, &str); 9] = [
-            ("M", model.mass_matrix(&q).as_flattened().to_vec(), "M"),
-            (
-                "C",
-                model.coriolis_matrix(&q, &qd).as_flattened().to_vec(),
-                "C",
-            ),
-            ("g", model.gravity(&q).to_vec(), "g"),
-            ("T", vec![model.kinetic_energy(&q, &qd)], "T"),
-            ("U", vec![model.potential_energy(&q)], "U"),
-            ("p", model.momentum(&q, &qd).to_vec(), "p"),
-            ("β", model.beta(&q, &qd).to_vec(), "beta"),
-            ("nle", model.nle(&q, &qd).to_vec(), "nle"),
-            ("τ", model.inverse_dynamics(&q, &qd, &qdd).to_vec(), "tau"),
-        ];
-        for (what, got, key) in checks {
-            let error = relative_error(&got, &numbers(&state[key]));
+    let errors = errors(model, reference);
+    assert!(errors.len() >= 5, "{name}: at least five reference states");
+    for (k, state) in errors.iter().enumerate() {
+        for ((what, _), error) in QUANTITIES.iter().zip(state) {
             assert!(
-                error <= TOL,
+                *error <= TOL,
                 "{name}, state {k}: {what} relative error {error:e} against Pinocchio"
             );
         }
