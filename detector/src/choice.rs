@@ -21,11 +21,12 @@ fn write_name<T: ValueEnum>(value: &T, f: &mut fmt::Formatter<'_>) -> fmt::Resul
 /// The velocity estimators a run can use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, ValueEnum)]
 pub enum EstimatorKind {
-    /// The reduced-order observer (eq. 19) fed with τ_m + r.
+    /// The reduced-order observer (eq. 19) fed with τ_m − τ̂_F + r.
     Observer,
     /// Backward finite differences of the encoder positions.
     FiniteDifference,
-    /// The plant's true velocity (a reference, not a sensor).
+    /// A measured velocity: the plant's true one in a run (a reference, not a sensor), the
+    /// log's `qd` columns in a replay.
     TrueVelocity,
 }
 

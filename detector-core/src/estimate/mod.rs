@@ -28,8 +28,8 @@ pub trait VelocityEstimator<const N: usize> {
 
     /// Hands the estimator what the cycle computed at this sample: the nominal model's terms
     /// at (q, q̇̂) and the total joint torque τ_tot \[N·m\] that acts until the next sample
-    /// (commanded torque plus the external-torque estimate). Estimators that do not use a
-    /// model ignore it.
+    /// (commanded torque less the model's friction, plus the external-torque estimate).
+    /// Estimators that do not use a model ignore it.
     fn input(
         &mut self,
         _terms: &Mcgt<N>,

@@ -4,7 +4,8 @@
 //! M(y) ż = −C(y, x̂₂) x̂₂ − g(y) − k₀ M(y) x̂₂ + τ_tot,   x̂₂ = z + k₀ y,
 //!
 //! with y = q the measured position, x̂₂ = q̇̂ the velocity estimate, x̂₂(0) = 0, and τ_tot the
-//! commanded torque plus the momentum residual r as a virtual sensor of τ_ext. The error
+//! commanded torque less the model's friction τ̂_F(x̂₂) (eq. 1) plus the momentum residual r as
+//! a virtual sensor of τ_ext. The error
 //! ε = q̇ − q̇̂ then obeys ε̇ = −k₀ ε + M⁻¹(C(q̇)q̇ − C(q̇̂)q̇̂), exponentially stable for k₀ as
 //! large as eq. 23 asks.
 //!

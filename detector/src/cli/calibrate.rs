@@ -75,13 +75,7 @@ pub struct CalibrateArgs {
 
 /// Runs `detector calibrate`.
 pub fn run(args: CalibrateArgs) -> anyhow::Result<()> {
-    let mut out = OutputFile::new(&args.out, args.force).map_err(|error| {
-        if args.out.is_file() && !args.force {
-            anyhow::anyhow!("{error}; give --force to replace it")
-        } else {
-            anyhow::Error::new(error)
-        }
-    })?;
+    let mut out = OutputFile::new(&args.out, args.force, "--force")?;
     let robot = super::replay::robot(&args.robot, args.tip.as_deref(), args.torque)?;
     let request = ArmRequest {
         robot: &robot,

@@ -155,7 +155,8 @@ fn log_file(path: &Path, replace: bool, out: &Path) -> anyhow::Result<OutputFile
             out.display()
         );
     }
-    let file = OutputFile::new(path, replace).map_err(|error| anyhow::anyhow!("--log: {error}"))?;
+    let file = OutputFile::new(path, replace, "--force-log")
+        .map_err(|error| anyhow::anyhow!("--log: {error}"))?;
     for leftover in file.leftovers() {
         super::stdout::eprint_line(&format!(
             "warning: `{}` is the temporary file of an earlier detector writing `{}` that did not finish (killed): it can be deleted, unless that detector is still running",

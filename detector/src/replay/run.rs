@@ -47,6 +47,18 @@ pub enum ReplayError {
         /// What failed.
         error: NotPositiveDefinite,
     },
+    /// The velocity estimate or a residual is no longer finite at a sample.
+    #[error(
+        "log `{file}`, line {line} (t = {t} s): the velocity estimate and the residuals are no longer finite: the estimator diverged. The observer's step is explicit in the model's friction, stable only while Δt·(F_v + F_c/ε) is below (2 + k0·Δt) times the joint's inertia: on a joint with steep friction and little inertia check the description's armature and friction `width`, or use --estimator finite-difference"
+    )]
+    Diverged {
+        /// The log.
+        file: String,
+        /// The sample's line.
+        line: u64,
+        /// Its time, short.
+        t: Short,
+    },
     /// A result could not be written.
     #[error("cannot write {what}: {error}")]
     Write {
@@ -114,6 +126,15 @@ where
                 t: Short::of(sample.t),
                 error,
             })?;
+        let finite = sensed.sigma.is_finite()
+            && sensed.r.iter().chain(&sensed.qd_hat).all(|x| x.is_finite());
+        if !finite {
+            return Err(ReplayError::Diverged {
+                file: log.file().to_owned(),
+                line: log.line(),
+                t: Short::of(sample.t),
+            });
+        }
         each(&sample, &sensed)?;
         samples += 1;
     }

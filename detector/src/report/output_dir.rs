@@ -340,6 +340,8 @@ pub struct OutputFile {
     target: PathBuf,
     /// Whether an existing regular file may be replaced.
     replace: bool,
+    /// The command-line option that replaces it, named when it is refused.
+    replace_flag: &'static str,
     /// The temporary file, once written (in [`LIVE`] until removed or put in place).
     temporary: Option<PathBuf>,
     /// Temporary files of other processes found beside the target.
@@ -348,15 +350,21 @@ pub struct OutputFile {
 
 impl OutputFile {
     /// An output file at `target`, checked now (see the [type](Self) documentation); with
-    /// `replace`, an existing regular file there is replaced.
-    pub fn new(target: &Path, replace: bool) -> Result<OutputFile, OutputError> {
+    /// `replace`, an existing regular file there is replaced, else refused with a message
+    /// naming `replace_flag`, the command-line option that would replace it.
+    pub fn new(
+        target: &Path,
+        replace: bool,
+        replace_flag: &'static str,
+    ) -> Result<OutputFile, OutputError> {
         if target.file_name().is_none() {
             return Err(refused(target, "not a file name"));
         }
-        check_file_target(target, replace)?;
+        check_file_target(target, replace, replace_flag)?;
         Ok(OutputFile {
             target: target.to_path_buf(),
             replace,
+            replace_flag,
             temporary: None,
             leftovers: leftovers(target, false),
         })
@@ -446,7 +454,7 @@ impl OutputFile {
         let Some(index) = registry.iter().position(|l| l.temporary == temporary) else {
             return Err(io_error(&target)(abandoned()));
         };
-        if check_file_target(&target, self.replace)? {
+        if check_file_target(&target, self.replace, self.replace_flag)? {
             std::fs::rename(&temporary, &target)
         } else {
             rename_no_replace(&temporary, &target)
@@ -472,8 +480,12 @@ impl Drop for OutputFile {
 }
 
 /// Whether the file `target` exists and may be replaced (`replace` and a regular file), or
-/// why it may not be written.
-fn check_file_target(target: &Path, replace: bool) -> Result<bool, OutputError> {
+/// why it may not be written (naming `replace_flag` if it would replace it).
+fn check_file_target(
+    target: &Path,
+    replace: bool,
+    replace_flag: &str,
+) -> Result<bool, OutputError> {
     let metadata = match std::fs::symlink_metadata(target) {
         Ok(metadata) => metadata,
         Err(error) if error.kind() == std::io::ErrorKind::NotFound => return Ok(false),
@@ -499,7 +511,7 @@ fn check_file_target(target: &Path, replace: bool) -> Result<bool, OutputError> 
     if !replace {
         return Err(refused(
             target,
-            "exists: give a new path, or --force-log to replace it",
+            format!("exists: give a new path, or {replace_flag} to replace it"),
         ));
     }
     Ok(true)
@@ -938,7 +950,7 @@ mod tests {
     fn an_output_file_is_all_or_nothing_and_never_overwrites_unasked() {
         let dir = scratch("file");
         let log = dir.join("new/log.csv");
-        let mut output = OutputFile::new(&log, false).unwrap();
+        let mut output = OutputFile::new(&log, false, "--force-log").unwrap();
         output.write_with(|file| file.write_all(b"one")).unwrap();
         assert!(!log.exists());
         assert_eq!(names(&dir.join("new")).len(), 1, "the temporary file");
@@ -946,26 +958,28 @@ mod tests {
         assert_eq!(std::fs::read(&log).unwrap(), b"one");
         assert_eq!(names(&dir.join("new")), ["log.csv"]);
 
-        let error = OutputFile::new(&log, false).unwrap_err().to_string();
+        let error = OutputFile::new(&log, false, "--force-log")
+            .unwrap_err()
+            .to_string();
         assert!(
             error.contains("log.csv`: exists") && error.contains("--force-log"),
             "{error}"
         );
-        let mut output = OutputFile::new(&log, true).unwrap();
+        let mut output = OutputFile::new(&log, true, "--force-log").unwrap();
         output.write_with(|file| file.write_all(b"two")).unwrap();
         output.commit().unwrap();
         assert_eq!(std::fs::read(&log).unwrap(), b"two");
 
         // Refused at commit when the file appeared meanwhile.
         let late = dir.join("late.csv");
-        let mut output = OutputFile::new(&late, false).unwrap();
+        let mut output = OutputFile::new(&late, false, "--force-log").unwrap();
         output.write_with(|file| file.write_all(b"mine")).unwrap();
         std::fs::write(&late, b"theirs").unwrap();
         assert!(output.commit().is_err());
         assert_eq!(std::fs::read(&late).unwrap(), b"theirs");
 
         let failing = dir.join("a/b/log.csv");
-        let mut output = OutputFile::new(&failing, false).unwrap();
+        let mut output = OutputFile::new(&failing, false, "--force-log").unwrap();
         let error = output
             .write_with(|file| {
                 file.write_all(b"partial")?;
@@ -981,14 +995,18 @@ mod tests {
             (dir.join("new"), "is a folder"),
             (dir.join("link.csv"), "is a symbolic link"),
         ] {
-            let error = OutputFile::new(&path, true).unwrap_err().to_string();
+            let error = OutputFile::new(&path, true, "--force-log")
+                .unwrap_err()
+                .to_string();
             assert!(error.contains(why), "{error}");
         }
         #[cfg(target_os = "linux")]
         {
             let pipe = dir.join("pipe.csv");
             rustix::fs::mkfifoat(rustix::fs::CWD, &pipe, rustix::fs::Mode::RUSR).unwrap();
-            let error = OutputFile::new(&pipe, true).unwrap_err().to_string();
+            let error = OutputFile::new(&pipe, true, "--force-log")
+                .unwrap_err()
+                .to_string();
             assert!(
                 error.contains("is a named pipe, not a regular file"),
                 "{error}"
@@ -1013,7 +1031,7 @@ mod tests {
         let log = dir.join("log.csv");
         std::fs::write(dir.join(".log.csv.tmp-77-0"), b"half").unwrap();
         std::fs::create_dir(dir.join(".log.csv.tmp-77-1")).unwrap();
-        let mut output = OutputFile::new(&log, false).unwrap();
+        let mut output = OutputFile::new(&log, false, "--force-log").unwrap();
         assert_eq!(output.leftovers(), [dir.join(".log.csv.tmp-77-0")]);
         output.write_with(|file| file.write_all(b"x")).unwrap();
         output.commit().unwrap();

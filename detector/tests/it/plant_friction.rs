@@ -29,7 +29,12 @@ fn logs_folder() -> PathBuf {
 
 /// A built-in scenario's text with `edits` applied (each `from` present once).
 fn edited(name: &str, edits: &[(&str, &str)]) -> String {
-    let mut text = BUILTIN.iter().find(|(n, _)| *n == name).unwrap().1.to_owned();
+    let mut text = BUILTIN
+        .iter()
+        .find(|(n, _)| *n == name)
+        .unwrap()
+        .1
+        .to_owned();
     for (from, to) in edits {
         assert_eq!(text.matches(from).count(), 1, "`{from}` in {name}");
         text = text.replacen(from, to, 1);
@@ -85,7 +90,10 @@ fn calibrate_defaults<M: NominalModel<N>, const N: usize>(setup: &Setup<M, N>) -
     let v_max = speed_bound(setup.robot().description());
     MonitorSettings {
         estimator: EstimatorKind::Observer,
-        k0: setup.bounds().k0(v_max, DEFAULT_ETA).expect("finite bounds"),
+        k0: setup
+            .bounds()
+            .k0(v_max, DEFAULT_ETA)
+            .expect("finite bounds"),
         k_sigma: DEFAULT_GAIN,
         k_r: vec![DEFAULT_GAIN; N],
         arming_delay: DEFAULT_ARMING_DELAY,
@@ -132,8 +140,12 @@ impl ArmTask for Pipeline {
             log: "free.csv".into(),
             robot: setup.robot().name().into(),
         };
-        let calibrated = calibrate(setup.model().clone(), &mut log_of(&free, "free.csv"), &request)
-            .expect("calibrates");
+        let calibrated = calibrate(
+            setup.model().clone(),
+            &mut log_of(&free, "free.csv"),
+            &request,
+        )
+        .expect("calibrates");
         let replayed = replay(
             setup.model().clone(),
             &mut log_of(&pushes, "pushes.csv"),

@@ -111,7 +111,11 @@ fn bad_inputs_are_refused_naming_what_is_wrong_and_nothing_is_written() {
     std::fs::write(&thresholds, "mine").unwrap();
     let out = calibrate(&["--out", thresholds.to_str().unwrap()]);
     assert!(
-        !out.status.success() && stderr(&out).contains("--force"),
+        !out.status.success()
+            && stderr(&out).contains(
+                "th.toml`: exists: give a new path, or --force to replace it; nothing was written"
+            )
+            && !stderr(&out).contains("--force-log"),
         "{}",
         stderr(&out)
     );
@@ -156,4 +160,37 @@ fn bad_inputs_are_refused_naming_what_is_wrong_and_nothing_is_written() {
     let out = replay("elbow3r", &broken, &thresholds);
     assert_refused(&out, "line 101", &out_dir);
     assert!(stderr(&out).contains("column `q1`"), "{}", stderr(&out));
+}
+
+/// The recorded PUMA's wrapper without its `[armature]` (`tests/data/logs/`): its wrist joints'
+/// dry friction, 0.55 N·m over a band of 0.01 rad/s, against their own small inertia, is too
+/// steep for the observer's explicit step at 1 kHz.
+#[test]
+fn an_estimator_that_diverges_is_an_error_naming_the_line_and_nothing_is_written() {
+    let dir = scratch("replay-diverged");
+    let logs = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/logs");
+    let wrapper = text(&logs.join("puma560.toml"));
+    let wrapper = wrapper[..wrapper.find("[armature]").unwrap()].replacen(
+        "urdf = \"puma560.urdf\"",
+        &format!("urdf = {:?}", logs.join("puma560.urdf").to_str().unwrap()),
+        1,
+    );
+    let robot = dir.join("puma560.toml");
+    std::fs::write(&robot, wrapper).unwrap();
+    let thresholds = dir.join("th.toml");
+    let out = detector(&[
+        "calibrate",
+        logs.join("puma560-free.csv").to_str().unwrap(),
+        "--robot",
+        robot.to_str().unwrap(),
+        "--out",
+        thresholds.to_str().unwrap(),
+    ]);
+    assert_refused(&out, "the estimator diverged", &thresholds);
+    assert!(
+        stderr(&out).contains("puma560-free.csv`, line "),
+        "{}",
+        stderr(&out)
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
 }
