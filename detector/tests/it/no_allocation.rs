@@ -1,8 +1,9 @@
 //! Nothing on the lab's per-sample path allocates, watched by the counting global allocator of
 //! this test binary (`main.rs`): the elbow arm's kinematics and the Cartesian and joint-space
 //! reference samples; one plant interval (RK4 with forces acting) on the elbow arm with its
-//! closed-form end effector and on the 7-joint arm with forces at points of two links. The
-//! detector cycle's own test is the core's (`detector-core/tests/it/no_allocation.rs`).
+//! closed-form end effector and on the 7-joint arm with forces at points of two links; and a
+//! replay, whose allocations do not grow with the log's length. The detector cycle's own test
+//! is the core's (`detector-core/tests/it/no_allocation.rs`).
 
 use dynamics::friction::JointFriction;
 use std::hint::black_box;
@@ -147,4 +148,115 @@ fn a_seven_joint_plant_with_forces_on_two_links_does_not_allocate() {
         }
     });
     assert_eq!(count, 0, "7-joint plant");
+}
+
+/// A 1 kHz log of the elbow arm held still against gravity (τ = g(q)), `rows` rows long,
+/// formatted row by row into a fixed buffer as it is read: never stored whole.
+struct StillLog {
+    rows: u64,
+    next: u64,
+    tau: [f64; 3],
+    line: [u8; 256],
+    len: usize,
+    at: usize,
+}
+
+const STILL_Q: [f64; 3] = [0.3, 0.4, -0.8];
+
+impl StillLog {
+    fn new(rows: u64) -> Self {
+        use dynamics::DynamicsModel;
+        let header = b"t,q1,q2,q3,tau1,tau2,tau3\n";
+        let mut line = [0; 256];
+        line[..header.len()].copy_from_slice(header);
+        StillLog {
+            rows,
+            next: 0,
+            tau: dynamics::Elbow3R.gravity(&STILL_Q),
+            line,
+            len: header.len(),
+            at: 0,
+        }
+    }
+}
+
+impl std::io::Read for StillLog {
+    fn read(&mut self, buffer: &mut [u8]) -> std::io::Result<usize> {
+        if self.at == self.len {
+            if self.next == self.rows {
+                return Ok(0);
+            }
+            let capacity = self.line.len();
+            let mut cursor = &mut self.line[..];
+            let ([q1, q2, q3], [t1, t2, t3]) = (STILL_Q, self.tau);
+            let t = self.next as f64 / 1000.0;
+            std::io::Write::write_fmt(
+                &mut cursor,
+                format_args!("{t},{q1},{q2},{q3},{t1},{t2},{t3}\n"),
+            )?;
+            self.len = capacity - cursor.len();
+            self.at = 0;
+            self.next += 1;
+        }
+        let n = buffer.len().min(self.len - self.at);
+        buffer[..n].copy_from_slice(&self.line[self.at..self.at + n]);
+        self.at += n;
+        Ok(n)
+    }
+}
+
+/// The allocations of replaying a still log of `rows` rows on the elbow arm's generated model
+/// (time series to a sink), and the replay's sample count.
+fn replay_allocations(rows: u64) -> (usize, u64) {
+    use detector::choice::EstimatorKind;
+    use detector::replay::{Calibration, MonitorSettings, ThresholdFile, Thresholds, TorqueSide};
+    let file = ThresholdFile {
+        settings: MonitorSettings {
+            estimator: EstimatorKind::Observer,
+            k0: 100.0,
+            k_sigma: 50.0,
+            k_r: vec![50.0; 3],
+            arming_delay: 0.25,
+            torque: TorqueSide::Motor,
+        },
+        thresholds: Thresholds {
+            sigma: 1.0,
+            r: vec![1.0; 3],
+        },
+        calibration: Calibration {
+            log: "still.csv".into(),
+            robot: "elbow3r".into(),
+            margin: 2.0,
+            from: 0.25,
+            samples: 0,
+            peak_sigma: 0.0,
+            peak_r: vec![0.0; 3],
+        },
+    };
+    let mut samples = 0;
+    let allocated = allocations(|| {
+        let mut log = detector::log::LogReader::<_, 3>::new(StillLog::new(rows), "still.csv")
+            .expect("a log");
+        let replayed = detector::replay::replay(
+            dynamics::Elbow3R,
+            &mut log,
+            &file,
+            &mut std::io::sink(),
+        )
+        .expect("replays");
+        assert!(replayed.detections.is_empty(), "{:?}", replayed.detections);
+        samples = replayed.samples;
+    });
+    (allocated, samples)
+}
+
+/// A replay of 10⁶ rows makes the allocations of one of 10⁴ (its buffers, the decimated plots'
+/// fixed buckets), none per row: its memory does not grow with the log.
+#[test]
+fn a_replay_of_a_million_rows_allocates_what_one_of_ten_thousand_does() {
+    let (short, short_samples) = replay_allocations(10_000);
+    let (long, long_samples) = replay_allocations(1_000_000);
+    assert_eq!((short_samples, long_samples), (10_000, 1_000_000));
+    assert!(short > 0, "the counter sees the replay's buffers");
+    assert_eq!(long, short, "allocations of a 10⁶-row replay against a 10⁴-row one");
 }
