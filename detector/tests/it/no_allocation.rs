@@ -235,15 +235,11 @@ fn replay_allocations(rows: u64) -> (usize, u64) {
     };
     let mut samples = 0;
     let allocated = allocations(|| {
-        let mut log = detector::log::LogReader::<_, 3>::new(StillLog::new(rows), "still.csv")
-            .expect("a log");
-        let replayed = detector::replay::replay(
-            dynamics::Elbow3R,
-            &mut log,
-            &file,
-            &mut std::io::sink(),
-        )
-        .expect("replays");
+        let mut log =
+            detector::log::LogReader::<_, 3>::new(StillLog::new(rows), "still.csv").expect("a log");
+        let replayed =
+            detector::replay::replay(dynamics::Elbow3R, &mut log, &file, &mut std::io::sink())
+                .expect("replays");
         assert!(replayed.detections.is_empty(), "{:?}", replayed.detections);
         samples = replayed.samples;
     });
@@ -258,5 +254,8 @@ fn a_replay_of_a_million_rows_allocates_what_one_of_ten_thousand_does() {
     let (long, long_samples) = replay_allocations(1_000_000);
     assert_eq!((short_samples, long_samples), (10_000, 1_000_000));
     assert!(short > 0, "the counter sees the replay's buffers");
-    assert_eq!(long, short, "allocations of a 10⁶-row replay against a 10⁴-row one");
+    assert_eq!(
+        long, short,
+        "allocations of a 10⁶-row replay against a 10⁴-row one"
+    );
 }
