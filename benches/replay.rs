@@ -9,9 +9,11 @@
 //! Group `friction`: ids `ROBOT-MODEL/observe` for one `Monitor::observe` (one sample: the
 //! estimate, M, C, g, T and the friction at (q, q̇̂), both residuals, the detector, the
 //! observer's input) and `ROBOT-MODEL/friction` for the friction τ̂_F(q̇̂) alone, on arms with
-//! friction and armature: the generated `scara` and the Newton–Euler path of the recorded
-//! Panda (`detector/tests/data/logs/panda7.toml`). A frictionless model's friction is a
-//! constant zero, so the second over the first is what friction adds to a cycle.
+//! friction and armature: the generated `scara`, the Panda that `examples/controller-loop`
+//! generates from its URDF with friction and armature, and the Newton–Euler path of the
+//! recorded Panda (`detector/tests/data/logs/panda7.toml`, the same drives). A frictionless
+//! model's friction is a constant zero, so the second over the first is what friction adds to
+//! a cycle.
 
 use std::hint::black_box;
 use std::path::Path;
@@ -156,6 +158,11 @@ fn friction(c: &mut Criterion) {
     let panda = NewtonEuler::<7>::new(&description).expect("7 joints");
     let mut group = c.benchmark_group("friction");
     bench_friction(&mut group, "scara-generated", &Scara);
+    bench_friction(
+        &mut group,
+        "panda7-drives-generated",
+        &controller_loop::panda::Panda,
+    );
     bench_friction(&mut group, "panda7-drives-newton-euler", &panda);
     group.finish();
 }
