@@ -1,6 +1,5 @@
 //! The armature against an independent computation: two arms with realistic drives, the
-//! URDF + wrapper pairs of `tests/robots/drives/` (copies of the MuJoCo logs' arms of
-//! `detector/tests/data/logs/`: the PUMA 560 with the Toolbox's J_m G² on every joint, the
+//! URDF + wrapper pairs of the MuJoCo logs' arms, `detector/tests/data/logs/` (the PUMA 560 with the Toolbox's J_m G² on every joint, the
 //! Panda with MuJoCo Menagerie's 0.1 kg·m²), loaded as users load them, against Pinocchio
 //! 4.1 with `model.armature` set from the same wrappers (`tests/robots/reference/*_drives.json`,
 //! written by `make_drives_reference.py`). The generic Newton–Euler path and the lowered
@@ -20,9 +19,12 @@ use dynamics::{DynamicsModel, NewtonEuler};
 use dynamics_gen::RobotDescription;
 use serde_json::Value;
 
-/// A wrapper of `tests/robots/drives/`, loaded as a user loads a robot file.
+/// A wrapper of the logs' arms, loaded as a user loads a robot file.
 fn wrapper(file: &str) -> RobotDescription {
-    let path = format!("{}/tests/robots/drives/{file}", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/../detector/tests/data/logs/{file}",
+        env!("CARGO_MANIFEST_DIR")
+    );
     RobotDescription::load(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
 }
 

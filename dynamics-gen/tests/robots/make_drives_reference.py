@@ -4,10 +4,10 @@
     pip install pin numpy              # Pinocchio 4.1.0, numpy 2.4.6 were used
     python3 make_drives_reference.py   # writes reference/<robot>_drives.json, prints the checks
 
-Robots: the URDF + TOML wrapper pairs of drives/ (byte-identical copies of those of
-detector/tests/data/logs/, the arms of the MuJoCo logs):
-  puma560  drives/puma560.toml over drives/puma560.urdf (tip puma560_tool; armature Jm G^2)
-  panda7   drives/panda7.toml over drives/panda7.urdf (tip panda7_hand, fingers locked at 0;
+Robots: the URDF + TOML wrapper pairs of detector/tests/data/logs/ (LOGS below), the arms of
+the MuJoCo logs:
+  puma560  puma560.toml over puma560.urdf (tip puma560_tool; armature Jm G^2)
+  panda7   panda7.toml over panda7.urdf (tip panda7_hand, fingers locked at 0;
            armature 0.1 on every arm joint)
 Each wrapper is read the way the project reads it (docs/descriptions.md, and
 dynamics-gen/src/description/wrapper.rs): `urdf` relative to the wrapper, `tip`, `[locked]`
@@ -54,9 +54,10 @@ import make_reference as ref  # noqa: E402
 HERE = Path(__file__).resolve().parent
 OUT = HERE / "reference"
 KEPT = 5
+LOGS = HERE.parents[2] / "detector" / "tests" / "data" / "logs"
 ROBOTS = {
-    "puma560": (HERE / "drives" / "puma560.toml", "puma560.json"),
-    "panda7": (HERE / "drives" / "panda7.toml", "panda7_urdf.json"),
+    "puma560": (LOGS / "puma560.toml", "puma560.json"),
+    "panda7": (LOGS / "panda7.toml", "panda7_urdf.json"),
 }
 DEFAULT_GRAVITY = [0.0, 0.0, -9.81]
 
@@ -169,7 +170,8 @@ def main() -> int:
         checks[f"rigid vs {rigid_file}"] = rigid_vs
         joints = [model.names[i] for i in range(1, model.njoints)]
         doc = dict(
-            robot=name, source=f"drives/{wrapper_path.name}", urdf=f"drives/{wrapper['urdf']}",
+            robot=name, source=f"detector/tests/data/logs/{wrapper_path.name}",
+            urdf=f"detector/tests/data/logs/{wrapper['urdf']}",
             generator="make_drives_reference.py", pinocchio=pin.__version__, numpy=np.__version__,
             joints=joints,
             gravity=model.gravity.linear.tolist(),
