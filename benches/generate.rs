@@ -7,7 +7,7 @@
 //! (big integers, syn, quote, prettyplease, toml, roxmltree) at opt-level 0 with debug
 //! assertions in the `bench` profile too: these figures are the ones a user's `cargo build`
 //! sees. With `[profile.dev.build-override] opt-level = 3` in the user's manifest the
-//! generator runs several times faster (the README has both).
+//! generator runs several times faster (docs/performance.md has both).
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use dynamics::robots;
