@@ -23,9 +23,7 @@ use criterion::{BenchmarkGroup, BenchmarkId, Criterion, criterion_group, criteri
 use detector::choice::{EstimatorKind, ModelChoice};
 use detector::experiment::Setup;
 use detector::log::{LogReader, write_rows};
-use detector::replay::{
-    Calibration, MonitorSettings, ThresholdFile, Thresholds, TorqueSide, replay,
-};
+use detector::replay::{ThresholdFile, replay};
 use detector::robot::Robot;
 use detector::scenario::Scenario;
 use detector_core::monitor::Monitor;
@@ -33,7 +31,7 @@ use detector_core::residual::{EnergyResidual, MomentumResidual};
 use dynamics::generated::{Panda7, Scara};
 use dynamics::{DynamicsModel, NewtonEuler};
 
-/// The `panda7-pick` run as a log, and the run's own settings and thresholds.
+/// The `panda7-pick` run as a log, and the settings and thresholds it detected with.
 fn panda_log(setup: &Setup<Panda7, 7>) -> (Vec<u8>, ThresholdFile) {
     let scenario = Scenario::load("panda7-pick").expect("built-in");
     let run = setup
@@ -41,30 +39,7 @@ fn panda_log(setup: &Setup<Panda7, 7>) -> (Vec<u8>, ThresholdFile) {
         .expect("the scenario runs");
     let mut log = Vec::new();
     write_rows(&run.rows, false, &mut log).expect("written to memory");
-    let thresholds = ThresholdFile {
-        settings: MonitorSettings {
-            estimator: EstimatorKind::Observer,
-            k0: run.k0,
-            k_sigma: run.k_sigma,
-            k_r: run.k_r.to_vec(),
-            arming_delay: run.arming_delay,
-            torque: TorqueSide::Motor,
-        },
-        thresholds: Thresholds {
-            sigma: run.threshold,
-            r: run.momentum_thresholds.expect("combined").to_vec(),
-        },
-        calibration: Calibration {
-            log: "panda7-pick".into(),
-            robot: "panda7".into(),
-            margin: 1.0,
-            from: run.arming_delay,
-            samples: 0,
-            peak_sigma: 0.0,
-            peak_r: vec![0.0; 7],
-        },
-    };
-    (log, thresholds)
+    (log, ThresholdFile::of_run(&run))
 }
 
 /// Times a whole replay of `log` on `model` under the id `label`.

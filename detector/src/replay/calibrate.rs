@@ -79,7 +79,7 @@ pub fn calibrate<M: DynamicsModel<N>, R: Read, const N: usize>(
                 .map(|&p| (request.margin * p).max(R_FLOOR))
                 .collect(),
         },
-        calibration: Calibration {
+        calibration: Some(Calibration {
             log: request.log.clone(),
             robot: request.robot.clone(),
             margin: request.margin,
@@ -87,6 +87,6 @@ pub fn calibrate<M: DynamicsModel<N>, R: Read, const N: usize>(
             samples: peaks.samples,
             peak_sigma: peaks.sigma,
             peak_r: peaks.r.to_vec(),
-        },
+        }),
     })
 }

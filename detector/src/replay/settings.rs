@@ -3,6 +3,7 @@
 //! calibration and kept with the thresholds, so that a replay runs exactly as the calibration
 //! did.
 
+use crate::bounds::{BoundsError, ObserverBounds};
 use crate::choice::EstimatorKind;
 use dynamics::number::Short;
 use serde::{Deserialize, Serialize};
@@ -66,6 +67,25 @@ pub struct MonitorSettings {
 }
 
 impl MonitorSettings {
+    /// What `detector calibrate` runs with unless told otherwise, on an arm of `description`
+    /// with the observer `bounds`: the observer with k₀ of eq. 23 at the arm's
+    /// [`speed_bound`] and η = [`DEFAULT_ETA`], residual gains [`DEFAULT_GAIN`], the arming
+    /// delay [`DEFAULT_ARMING_DELAY`], and the log's `torque`.
+    pub fn defaults<const N: usize>(
+        bounds: &ObserverBounds<N>,
+        description: &dynamics::description::RobotDescription,
+        torque: TorqueSide,
+    ) -> Result<MonitorSettings, BoundsError> {
+        Ok(MonitorSettings {
+            estimator: EstimatorKind::Observer,
+            k0: bounds.k0(speed_bound(description), DEFAULT_ETA)?,
+            k_sigma: DEFAULT_GAIN,
+            k_r: vec![DEFAULT_GAIN; N],
+            arming_delay: DEFAULT_ARMING_DELAY,
+            torque,
+        })
+    }
+
     /// Gains that are positive and finite, one K_r per joint of an N-joint arm, an arming
     /// delay finite and ≥ 0; the error names the key.
     pub fn validate(&self, joints: usize) -> Result<(), String> {

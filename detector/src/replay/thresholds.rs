@@ -24,7 +24,8 @@
 //! peak_r = [2.05, 1.9, 0.45]
 //! ```
 
-use super::settings::MonitorSettings;
+use super::settings::{MonitorSettings, TorqueSide};
+use crate::experiment::RunOutcome;
 use dynamics::number::Short;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -40,8 +41,9 @@ pub struct ThresholdFile {
     pub settings: MonitorSettings,
     /// The thresholds.
     pub thresholds: Thresholds,
-    /// How they were found.
-    pub calibration: Calibration,
+    /// How they were found, when `detector calibrate` found them.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub calibration: Option<Calibration>,
 }
 
 /// The thresholds of the combined detector: it fires when |σ| ≥ ρ or some |rᵢ| ≥ ρᵢ.
@@ -129,12 +131,36 @@ impl ThresholdFile {
         Ok(())
     }
 
+    /// The settings and thresholds a lab run detected with (`detector run`; the combined
+    /// detector's, or for a run that thresholds σ alone, momentum thresholds never reached):
+    /// replayed with them, the run's log gives the run's detections.
+    pub fn of_run<const N: usize>(run: &RunOutcome<N>) -> ThresholdFile {
+        ThresholdFile {
+            settings: MonitorSettings {
+                estimator: run.estimator,
+                k0: run.k0,
+                k_sigma: run.k_sigma,
+                k_r: run.k_r.to_vec(),
+                arming_delay: run.arming_delay,
+                torque: TorqueSide::Motor,
+            },
+            thresholds: Thresholds {
+                sigma: run.threshold,
+                r: run.momentum_thresholds.unwrap_or([f64::MAX; N]).to_vec(),
+            },
+            calibration: None,
+        }
+    }
+
     /// The file's text: a comment line, then the tables.
     pub fn to_toml(&self) -> String {
         let body = toml::to_string(self).expect("plain tables of numbers and strings serialize");
-        format!(
-            "# Collision thresholds calibrated by `detector calibrate` on a collision-free log: \
-             each a margin over the peak after the arming delay.\n\n{body}"
-        )
+        let comment = if self.calibration.is_some() {
+            "Collision thresholds calibrated by `detector calibrate` on a collision-free log: \
+             each a margin over the peak after the arming delay."
+        } else {
+            "Collision thresholds and the settings they hold under."
+        };
+        format!("# {comment}\n\n{body}")
     }
 }

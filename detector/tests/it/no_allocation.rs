@@ -209,7 +209,7 @@ impl std::io::Read for StillLog {
 /// (time series to a sink), and the replay's sample count.
 fn replay_allocations(rows: u64) -> (usize, u64) {
     use detector::choice::EstimatorKind;
-    use detector::replay::{Calibration, MonitorSettings, ThresholdFile, Thresholds, TorqueSide};
+    use detector::replay::{MonitorSettings, ThresholdFile, Thresholds, TorqueSide};
     let file = ThresholdFile {
         settings: MonitorSettings {
             estimator: EstimatorKind::Observer,
@@ -223,15 +223,7 @@ fn replay_allocations(rows: u64) -> (usize, u64) {
             sigma: 1.0,
             r: vec![1.0; 3],
         },
-        calibration: Calibration {
-            log: "still.csv".into(),
-            robot: "elbow3r".into(),
-            margin: 2.0,
-            from: 0.25,
-            samples: 0,
-            peak_sigma: 0.0,
-            peak_r: vec![0.0; 3],
-        },
+        calibration: None,
     };
     let mut samples = 0;
     let allocated = allocations(|| {

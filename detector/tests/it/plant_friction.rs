@@ -15,9 +15,8 @@ use detector::detection::Detections;
 use detector::experiment::{ArmRequest, ArmTask, NominalModel, RunOutcome, Setup, dispatch};
 use detector::log::{LogReader, write_rows};
 use detector::replay::{
-    Calibration, CalibrationRequest, DEFAULT_ARMING_DELAY, DEFAULT_ETA, DEFAULT_GAIN,
-    DEFAULT_MARGIN, Detection, MonitorSettings, ThresholdFile, Thresholds, TorqueSide, calibrate,
-    replay, speed_bound,
+    CalibrationRequest, DEFAULT_ARMING_DELAY, DEFAULT_GAIN, DEFAULT_MARGIN, Detection,
+    MonitorSettings, ThresholdFile, TorqueSide, calibrate, replay,
 };
 use detector::scenario::{BUILTIN, Scenario};
 use dynamics::friction::JointFriction;
@@ -85,22 +84,6 @@ fn log_of<const N: usize>(outcome: &RunOutcome<N>, name: &str) -> LogReader<&'st
     LogReader::new(&*bytes.leak(), name).expect("the run's log reads")
 }
 
-/// The settings `detector calibrate` takes by default on this setup.
-fn calibrate_defaults<M: NominalModel<N>, const N: usize>(setup: &Setup<M, N>) -> MonitorSettings {
-    let v_max = speed_bound(setup.robot().description());
-    MonitorSettings {
-        estimator: EstimatorKind::Observer,
-        k0: setup
-            .bounds()
-            .k0(v_max, DEFAULT_ETA)
-            .expect("finite bounds"),
-        k_sigma: DEFAULT_GAIN,
-        k_r: vec![DEFAULT_GAIN; N],
-        arming_delay: DEFAULT_ARMING_DELAY,
-        torque: TorqueSide::Motor,
-    }
-}
-
 /// What the pipeline found on one arm.
 struct Found {
     /// The pushes' run on the scenario's own thresholds.
@@ -135,7 +118,12 @@ impl ArmTask for Pipeline {
             .run(&self.pushes, EstimatorKind::Observer)
             .expect("the pushes' run");
         let request = CalibrationRequest {
-            settings: calibrate_defaults(&setup),
+            settings: MonitorSettings::defaults(
+                setup.bounds(),
+                setup.robot().description(),
+                TorqueSide::Motor,
+            )
+            .expect("finite bounds"),
             margin: DEFAULT_MARGIN,
             log: "free.csv".into(),
             robot: setup.robot().name().into(),
@@ -275,29 +263,7 @@ impl ArmTask for RunAndReplay {
         let run = setup
             .run(&self.pushes, EstimatorKind::Observer)
             .expect("the pushes' run");
-        let own = ThresholdFile {
-            settings: MonitorSettings {
-                estimator: EstimatorKind::Observer,
-                k0: run.k0,
-                k_sigma: run.k_sigma,
-                k_r: run.k_r.to_vec(),
-                arming_delay: run.arming_delay,
-                torque: TorqueSide::Motor,
-            },
-            thresholds: Thresholds {
-                sigma: run.threshold,
-                r: run.momentum_thresholds.expect("combined").to_vec(),
-            },
-            calibration: Calibration {
-                log: "pushes.csv".into(),
-                robot: setup.robot().name().into(),
-                margin: 1.0,
-                from: run.arming_delay,
-                samples: 0,
-                peak_sigma: 0.0,
-                peak_r: vec![0.0; N],
-            },
-        };
+        let own = ThresholdFile::of_run(&run);
         let mut timeseries = Vec::new();
         let replayed = replay(
             setup.model().clone(),
@@ -400,7 +366,7 @@ fn without_the_plants_friction_in_the_model_sigma_drifts_and_the_thresholds_fail
     // σ (eq. 11) is a unit-gain first-order filter, time constant 1/k_σ = 20 ms, of the power
     // the model does not explain; the friction's power varies over the path's segments
     // (0.5 s and longer), which the filter passes nearly whole: half its peak is a loose floor.
-    let calibration = &found.calibrated.calibration;
+    let calibration = found.calibrated.calibration.as_ref().expect("calibrated");
     assert!(
         calibration.peak_sigma >= 0.5 * found.unexplained_power,
         "σ peaks at {} W on the free run, the unexplained friction power at {} W",

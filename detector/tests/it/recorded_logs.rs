@@ -5,12 +5,11 @@
 //! collision-free log, the detector replays the pushes' log and a second collision-free log:
 //! every push is detected within 20 ms of its onset, and nothing else is.
 
-use detector::choice::EstimatorKind;
 use detector::experiment::{ArmRequest, ArmTask, NominalModel, Setup, dispatch};
 use detector::log::LogReader;
 use detector::replay::{
-    CalibrationRequest, DEFAULT_ARMING_DELAY, DEFAULT_ETA, DEFAULT_GAIN, DEFAULT_MARGIN, Detection,
-    MonitorSettings, ThresholdFile, TorqueSide, calibrate, replay, speed_bound,
+    CalibrationRequest, DEFAULT_MARGIN, Detection, MonitorSettings, ThresholdFile, TorqueSide,
+    calibrate, replay,
 };
 use detector::robot::Robot;
 use std::path::{Path, PathBuf};
@@ -53,19 +52,9 @@ impl ArmTask for Replays {
     type Output = (ThresholdFile, Vec<Detection>, Vec<Detection>);
 
     fn run<M: NominalModel<N> + 'static, const N: usize>(self, setup: Setup<M, N>) -> Self::Output {
-        // The defaults of `detector calibrate`.
-        let v_max = speed_bound(setup.robot().description());
-        let settings = MonitorSettings {
-            estimator: EstimatorKind::Observer,
-            k0: setup
-                .bounds()
-                .k0(v_max, DEFAULT_ETA)
-                .expect("finite bounds"),
-            k_sigma: DEFAULT_GAIN,
-            k_r: vec![DEFAULT_GAIN; N],
-            arming_delay: DEFAULT_ARMING_DELAY,
-            torque: self.torque,
-        };
+        let settings =
+            MonitorSettings::defaults(setup.bounds(), setup.robot().description(), self.torque)
+                .expect("finite bounds");
         let request = CalibrationRequest {
             settings,
             margin: DEFAULT_MARGIN,
