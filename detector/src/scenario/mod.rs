@@ -244,6 +244,9 @@ impl Scenario {
             ),
             ("initial.q", &self.initial.q),
             ("initial.velocity", &self.initial.velocity),
+            ("plant.friction.viscous", &self.plant.friction.viscous),
+            ("plant.friction.coulomb", &self.plant.friction.coulomb),
+            ("plant.friction.width", &self.plant.friction.width),
         ];
         keys.extend(
             optional

@@ -49,6 +49,11 @@ fn per_joint_keys_and_frames_are_checked_against_the_robot() {
             "`initial.position`: an end-effector position needs the elbow arm's closed-form inverse kinematics, and robot `panda7` is not the elbow arm: give `initial.q`",
         ),
         (
+            "mass_scale = 1.0",
+            "mass_scale = 1.0\n[plant.friction]\nviscous = [0.1, 0.1]",
+            "line 17, column 11 (`viscous = [0.1, 0.1]`): `plant.friction.viscous`: expected 7 values, one per joint of robot `panda7`, got 2",
+        ),
+        (
             "eta = 0.5",
             "eta = 0.5\nbound_samples = 0",
             "`observer.bound_samples` = 0: must be 1 to 10000000",
