@@ -38,7 +38,7 @@ pub struct CalibrationRequest {
 /// Calibrates thresholds on the collision-free `log` with `model`: ρ = max(margin · max |σ|,
 /// [`SIGMA_FLOOR`]), ρᵢ = max(margin · max |rᵢ|, [`R_FLOOR`]), the maxima over the samples
 /// from the arming delay after the log's first one.
-pub fn calibrate<M: DynamicsModel<N>, R: Read, const N: usize>(
+pub fn calibrate<M: DynamicsModel<N>, R: Read + Send, const N: usize>(
     model: M,
     log: &mut LogReader<R, N>,
     request: &CalibrationRequest,

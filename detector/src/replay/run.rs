@@ -95,8 +95,22 @@ pub fn monitor<M: DynamicsModel<N>, const N: usize>(
     ))
 }
 
+/// Samples handed from the reading thread to the detector's at a time.
+const BATCH: usize = 256;
+
+/// Batches in flight: being read, waiting, being run through the monitor.
+const BATCHES: usize = 3;
+
+/// A batch of samples with their lines, and the error that ended the log if one did.
+type Batch<const N: usize> = (Vec<(u64, LogSample<N>)>, Option<LogError>);
+
 /// Runs `monitor` over every sample of `log`, calling `each` with the sample and what the
 /// monitor sensed there; returns the number of samples.
+///
+/// The log is read on a second thread, [`BATCH`] samples at a time, while this one runs the
+/// monitor and `each` on the samples read before: reading the text takes as long as the rest,
+/// and the two overlap on two cores. [`BATCHES`] buffers go round between the two threads, so
+/// memory stays the same whatever the log's length, and nothing is allocated per sample.
 pub fn pass<M, R, const N: usize>(
     monitor: &mut Monitor<M, Estimator<N>, N>,
     estimator: EstimatorKind,
@@ -105,7 +119,7 @@ pub fn pass<M, R, const N: usize>(
 ) -> Result<u64, ReplayError>
 where
     M: DynamicsModel<N>,
-    R: Read,
+    R: Read + Send,
 {
     if estimator == EstimatorKind::TrueVelocity && !log.has_velocity() {
         return Err(ReplayError::NoVelocity {
@@ -113,32 +127,75 @@ where
             joints: N,
         });
     }
-    let mut samples = 0;
-    while let Some(sample) = log.read_sample()? {
-        if let Some(qd) = &sample.qd {
-            monitor.estimator_mut().feed_velocity(qd);
+    let file = log.file().to_owned();
+    std::thread::scope(|scope| {
+        let (full, read) = std::sync::mpsc::sync_channel::<Batch<N>>(BATCHES);
+        let (empty, to_fill) = std::sync::mpsc::sync_channel::<Vec<(u64, LogSample<N>)>>(BATCHES);
+        for _ in 0..BATCHES {
+            empty
+                .send(Vec::with_capacity(BATCH))
+                .expect("the receiver is here");
         }
-        let sensed = monitor
-            .observe(&sample.q, &sample.tau, sample.dt)
-            .map_err(|error| ReplayError::Model {
-                file: log.file().to_owned(),
-                line: log.line(),
-                t: Short::of(sample.t),
-                error,
-            })?;
-        let finite = sensed.sigma.is_finite()
-            && sensed.r.iter().chain(&sensed.qd_hat).all(|x| x.is_finite());
-        if !finite {
-            return Err(ReplayError::Diverged {
-                file: log.file().to_owned(),
-                line: log.line(),
-                t: Short::of(sample.t),
-            });
+        // The reader: fills the batches it is handed until the log ends or fails, or this
+        // thread stops taking them (its channels dropped).
+        scope.spawn(move || {
+            while let Ok(mut batch) = to_fill.recv() {
+                batch.clear();
+                let mut ended = None;
+                while batch.len() < BATCH {
+                    match log.read_sample() {
+                        Ok(Some(sample)) => batch.push((log.line(), sample)),
+                        Ok(None) => {
+                            ended = Some(None);
+                            break;
+                        }
+                        Err(error) => {
+                            ended = Some(Some(error));
+                            break;
+                        }
+                    }
+                }
+                let last = ended.is_some();
+                if full.send((batch, ended.flatten())).is_err() || last {
+                    return;
+                }
+            }
+        });
+        let mut samples = 0;
+        for (batch, error) in read {
+            for (line, sample) in &batch {
+                if let Some(qd) = &sample.qd {
+                    monitor.estimator_mut().feed_velocity(qd);
+                }
+                let sensed =
+                    monitor
+                        .observe(&sample.q, &sample.tau, sample.dt)
+                        .map_err(|error| ReplayError::Model {
+                            file: file.clone(),
+                            line: *line,
+                            t: Short::of(sample.t),
+                            error,
+                        })?;
+                let finite = sensed.sigma.is_finite()
+                    && sensed.r.iter().chain(&sensed.qd_hat).all(|x| x.is_finite());
+                if !finite {
+                    return Err(ReplayError::Diverged {
+                        file: file.clone(),
+                        line: *line,
+                        t: Short::of(sample.t),
+                    });
+                }
+                each(sample, &sensed)?;
+                samples += 1;
+            }
+            if let Some(error) = error {
+                return Err(error.into());
+            }
+            // Back to the reader; it has stopped if the log ended.
+            let _ = empty.send(batch);
         }
-        each(&sample, &sensed)?;
-        samples += 1;
-    }
-    Ok(samples)
+        Ok(samples)
+    })
 }
 
 /// One detection: a stretch of samples where the detector fired, silent for no longer than one
@@ -179,7 +236,7 @@ pub fn replay<M, R, W, const N: usize>(
 ) -> Result<Replay<N>, ReplayError>
 where
     M: DynamicsModel<N>,
-    R: Read,
+    R: Read + Send,
     W: Write,
 {
     file.validate(N).map_err(ReplayError::Settings)?;

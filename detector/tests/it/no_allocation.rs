@@ -239,9 +239,13 @@ fn replay_allocations(rows: u64) -> (usize, u64) {
 }
 
 /// A replay of 10⁶ rows makes the allocations of one of 10⁴ (its buffers, the decimated plots'
-/// fixed buckets), none per row: its memory does not grow with the log.
+/// fixed buckets, the reading thread and its channels), none per row: its memory does not grow
+/// with the log. Counted on this thread, after a first replay (a thread's first wait on a
+/// channel allocates what it keeps for the next); the reading thread's work is the log
+/// reader's, whose rows allocate nothing (`log_format::a_million_rows_are_read_in_constant_memory`).
 #[test]
 fn a_replay_of_a_million_rows_allocates_what_one_of_ten_thousand_does() {
+    replay_allocations(1_000);
     let (short, short_samples) = replay_allocations(10_000);
     let (long, long_samples) = replay_allocations(1_000_000);
     assert_eq!((short_samples, long_samples), (10_000, 1_000_000));
