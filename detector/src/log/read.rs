@@ -273,9 +273,9 @@ fn number<R, const N: usize>(
     columns: &Columns<N>,
 ) -> Result<f64, LogErrorKind> {
     let bytes = record.get(field).trim_ascii();
-    let value = std::str::from_utf8(bytes)
-        .ok()
-        .and_then(|text| text.parse::<f64>().ok());
+    // What `str::parse::<f64>` takes (a decimal or `inf`/`nan`, a sign, an exponent), read from
+    // the bytes without a UTF-8 check first.
+    let value = fast_float2::parse::<f64, _>(bytes).ok();
     let column = || columns.names[field].clone();
     let written = || String::from_utf8_lossy(bytes).into_owned();
     match value {
@@ -294,6 +294,63 @@ fn number<R, const N: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The bytes parser takes what `str::parse::<f64>` takes, to the same value, and refuses
+    /// what it refuses.
+    #[test]
+    fn numbers_read_as_str_parse_reads_them() {
+        let cases = [
+            "1",
+            "-1",
+            "+1",
+            "1.",
+            ".5",
+            "-.5",
+            "1e5",
+            "1E-5",
+            "1e+5",
+            "00012",
+            "-0",
+            "0.1",
+            "3.141592653589793",
+            "1e400",
+            "1e-400",
+            "4.9e-324",
+            "inf",
+            "-inf",
+            "+inf",
+            "infinity",
+            "Infinity",
+            "NaN",
+            "nan",
+            "-nan",
+            "1e",
+            "e1",
+            "",
+            ".",
+            "-",
+            "+",
+            "1.2.3",
+            "0x10",
+            "1_0",
+            "--1",
+            "1e+",
+            "1,5",
+            "١",
+            "1f",
+            "∞",
+        ];
+        for case in cases {
+            let std = case.parse::<f64>().ok();
+            let ours = fast_float2::parse::<f64, _>(case.as_bytes()).ok();
+            let same = match (std, ours) {
+                (Some(a), Some(b)) => a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()),
+                (None, None) => true,
+                _ => false,
+            };
+            assert!(same, "`{case}`: str::parse {std:?}, ours {ours:?}");
+        }
+    }
 
     /// Every sample of `text` with its line, or the first error.
     fn read<const N: usize>(text: &[u8]) -> Result<Vec<(u64, LogSample<N>)>, String> {
