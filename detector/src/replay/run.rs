@@ -107,10 +107,10 @@ type Batch<const N: usize> = (Vec<(u64, LogSample<N>)>, Option<LogError>);
 /// Runs `monitor` over every sample of `log`, calling `each` with the sample and what the
 /// monitor sensed there; returns the number of samples.
 ///
-/// The log is read on a second thread, [`BATCH`] samples at a time, while this one runs the
-/// monitor and `each` on the samples read before: reading the text takes as long as the rest,
-/// and the two overlap on two cores. [`BATCHES`] buffers go round between the two threads, so
-/// memory stays the same whatever the log's length, and nothing is allocated per sample.
+/// The log is read on a second thread, 256 samples at a time, while this one runs the monitor
+/// and `each` on the samples read before: reading the text takes as long as the rest, and the
+/// two overlap on two cores. Three buffers go round between the two threads, so memory stays
+/// the same whatever the log's length, and nothing is allocated per sample.
 pub fn pass<M, R, const N: usize>(
     monitor: &mut Monitor<M, Estimator<N>, N>,
     estimator: EstimatorKind,
