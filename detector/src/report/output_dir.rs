@@ -225,43 +225,10 @@ impl OutputDir {
         if let Some(temporary) = &self.temporary {
             return Ok(temporary.clone());
         }
-        let mut registry = live();
-        let parent = parent_of(&self.target);
-        let parents = create_parents(parent).map_err(io_error(&self.target))?;
-        let name = self
-            .target
-            .file_name()
-            .unwrap_or_default()
-            .to_string_lossy();
-        let pid = std::process::id();
-        let mut last_error = None;
-        for _ in 0..100 {
-            let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-            let candidate = parent.join(format!(".{name}.tmp-{pid}-{n}"));
-            match std::fs::create_dir(&candidate) {
-                Ok(()) => {
-                    registry.push(Live {
-                        temporary: candidate.clone(),
-                        parents,
-                    });
-                    self.temporary = Some(candidate.clone());
-                    return Ok(candidate);
-                }
-                Err(error) if error.kind() == std::io::ErrorKind::AlreadyExists => {
-                    last_error = Some(error);
-                }
-                Err(error) => {
-                    last_error = Some(error);
-                    break;
-                }
-            }
-        }
-        for parent in parents.iter().rev() {
-            let _ = std::fs::remove_dir(parent);
-        }
-        Err(io_error(&self.target)(last_error.unwrap_or_else(|| {
-            std::io::Error::other("no free temporary name")
-        })))
+        let (temporary, ()) =
+            create_temporary(&self.target, |candidate| std::fs::create_dir(candidate))?;
+        self.temporary = Some(temporary.clone());
+        Ok(temporary)
     }
 
     /// Writes the marker and puts the folder in place (see the [module](self) documentation).
@@ -391,53 +358,12 @@ impl OutputFile {
         if self.temporary.is_some() {
             return Err(refused(&self.target, "written twice"));
         }
-        let (temporary, mut file) = {
-            let mut registry = live();
-            let parent = parent_of(&self.target);
-            let parents = create_parents(parent).map_err(io_error(&self.target))?;
-            let name = self
-                .target
-                .file_name()
-                .unwrap_or_default()
-                .to_string_lossy();
-            let pid = std::process::id();
-            let mut last_error = None;
-            let mut created = None;
-            for _ in 0..100 {
-                let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-                let candidate = parent.join(format!(".{name}.tmp-{pid}-{n}"));
-                match std::fs::OpenOptions::new()
-                    .write(true)
-                    .create_new(true)
-                    .open(&candidate)
-                {
-                    Ok(file) => {
-                        created = Some((candidate, file));
-                        break;
-                    }
-                    Err(error) if error.kind() == std::io::ErrorKind::AlreadyExists => {
-                        last_error = Some(error);
-                    }
-                    Err(error) => {
-                        last_error = Some(error);
-                        break;
-                    }
-                }
-            }
-            let Some((temporary, file)) = created else {
-                for parent in parents.iter().rev() {
-                    let _ = std::fs::remove_dir(parent);
-                }
-                return Err(io_error(&self.target)(last_error.unwrap_or_else(|| {
-                    std::io::Error::other("no free temporary name")
-                })));
-            };
-            registry.push(Live {
-                temporary: temporary.clone(),
-                parents,
-            });
-            (temporary, file)
-        };
+        let (temporary, mut file) = create_temporary(&self.target, |candidate| {
+            std::fs::OpenOptions::new()
+                .write(true)
+                .create_new(true)
+                .open(candidate)
+        })?;
         self.temporary = Some(temporary);
         fill(&mut file)
             .and_then(|()| file.sync_all())
@@ -477,6 +403,47 @@ impl Drop for OutputFile {
             }
         }
     }
+}
+
+/// Creates with `create` a temporary folder or file beside `target`, under the first free name
+/// `.NAME.tmp-PID-N`, with the parent folders it needs, and registers it in [`LIVE`] (for the
+/// signal handler) before the registry is let go; on failure the parents it made are removed.
+fn create_temporary<T>(
+    target: &Path,
+    mut create: impl FnMut(&Path) -> std::io::Result<T>,
+) -> Result<(PathBuf, T), OutputError> {
+    let mut registry = live();
+    let parent = parent_of(target);
+    let parents = create_parents(parent).map_err(io_error(target))?;
+    let name = target.file_name().unwrap_or_default().to_string_lossy();
+    let pid = std::process::id();
+    let mut last_error = None;
+    for _ in 0..100 {
+        let n = COUNTER.fetch_add(1, Ordering::Relaxed);
+        let candidate = parent.join(format!(".{name}.tmp-{pid}-{n}"));
+        match create(&candidate) {
+            Ok(created) => {
+                registry.push(Live {
+                    temporary: candidate.clone(),
+                    parents,
+                });
+                return Ok((candidate, created));
+            }
+            Err(error) if error.kind() == std::io::ErrorKind::AlreadyExists => {
+                last_error = Some(error);
+            }
+            Err(error) => {
+                last_error = Some(error);
+                break;
+            }
+        }
+    }
+    for parent in parents.iter().rev() {
+        let _ = std::fs::remove_dir(parent);
+    }
+    Err(io_error(target)(last_error.unwrap_or_else(|| {
+        std::io::Error::other("no free temporary name")
+    })))
 }
 
 /// Whether the file `target` exists and may be replaced (`replace` and a regular file), or
