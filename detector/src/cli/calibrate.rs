@@ -13,6 +13,8 @@ use detector::replay::{
 use detector::report::OutputFile;
 use detector::robot::Robot;
 
+use super::robot_arg::LogRobot;
+
 /// Arguments of `detector calibrate`.
 #[derive(Debug, clap::Args)]
 #[command(after_help = "\
@@ -24,13 +26,8 @@ t,q1,…,qn,tau1,…,taun (docs/logs.md). Joints: 1 to 7.")]
 pub struct CalibrateArgs {
     /// The collision-free log (CSV, docs/logs.md).
     log: PathBuf,
-    /// A built-in robot or the path of a robot description file (.toml DH table or URDF
-    /// wrapper, .urdf).
-    #[arg(long, value_name = "NAME|FILE")]
-    robot: String,
-    /// For a .urdf file: the link the chain ends at.
-    #[arg(long, value_name = "LINK")]
-    tip: Option<String>,
+    #[command(flatten)]
+    robot: LogRobot,
     /// The thresholds file to write (TOML); an existing file is refused unless --force.
     #[arg(long, value_name = "TH.toml")]
     out: PathBuf,
@@ -76,7 +73,7 @@ pub struct CalibrateArgs {
 /// Runs `detector calibrate`.
 pub fn run(args: CalibrateArgs) -> anyhow::Result<()> {
     let mut out = OutputFile::new(&args.out, args.force, "--force")?;
-    let robot = super::replay::robot(&args.robot, args.tip.as_deref(), args.torque)?;
+    let robot = args.robot.robot(args.torque)?;
     let request = ArmRequest {
         robot: &robot,
         model: args.model,
@@ -129,7 +126,7 @@ impl ArmTask for CalibrateTask<'_> {
             settings,
             margin: args.margin,
             log: args.log.display().to_string(),
-            robot: args.robot.clone(),
+            robot: args.robot.robot.clone(),
         };
         Ok(calibrate(setup.model().clone(), &mut log, &request)?)
     }

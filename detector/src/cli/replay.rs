@@ -3,15 +3,15 @@
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
+use super::robot_arg::LogRobot;
 use anyhow::Context as _;
 use detector::choice::{EstimatorKind, ModelChoice};
 use detector::experiment::{ArmRequest, ArmTask, NominalModel, Setup, dispatch};
 use detector::log::LogReader;
 use detector::replay::{
-    ReplayError, ReplaySummary, ThresholdFile, TorqueSide, momentum_svg, replay, sigma_svg,
+    ReplayError, ReplaySummary, ThresholdFile, momentum_svg, replay, sigma_svg,
 };
 use detector::report::OutputDir;
-use detector::robot::Robot;
 
 /// Arguments of `detector replay`.
 #[derive(Debug, clap::Args)]
@@ -24,13 +24,8 @@ DIR/momentum.svg; streams the log in constant memory. Joints: 1 to 7.")]
 pub struct ReplayArgs {
     /// The log (CSV, docs/logs.md).
     log: PathBuf,
-    /// A built-in robot or the path of a robot description file (.toml DH table or URDF
-    /// wrapper, .urdf).
-    #[arg(long, value_name = "NAME|FILE")]
-    robot: String,
-    /// For a .urdf file: the link the chain ends at.
-    #[arg(long, value_name = "LINK")]
-    tip: Option<String>,
+    #[command(flatten)]
+    robot: LogRobot,
     /// The thresholds file `detector calibrate` wrote.
     #[arg(long, value_name = "TH.toml")]
     thresholds: PathBuf,
@@ -49,13 +44,13 @@ pub struct ReplayArgs {
 
 /// Runs `detector replay`.
 pub fn run(args: ReplayArgs) -> anyhow::Result<()> {
-    let description = super::robot_arg::load(&args.robot, args.tip.as_deref())?;
+    let description = args.robot.load()?;
     let mut thresholds =
         ThresholdFile::load(&args.thresholds, description.dof()).map_err(anyhow::Error::msg)?;
     if let Some(estimator) = args.estimator {
         thresholds.settings.estimator = estimator;
     }
-    let robot = robot_of(&args.robot, description, thresholds.settings.torque)?;
+    let robot = args.robot.of(description, thresholds.settings.torque)?;
     let out = args.out.clone().unwrap_or_else(|| {
         let stem = args
             .log
@@ -78,24 +73,6 @@ pub fn run(args: ReplayArgs) -> anyhow::Result<()> {
     let summary = dispatch(request, task)??;
     files.commit()?;
     super::stdout::print(&format!("{}\n", serde_json::to_string_pretty(&summary)?))
-}
-
-/// The robot of `--robot`/`--tip` as the log's torque side needs it: its description, or for a
-/// joint-torque sensor's log the rigid bodies alone (no friction, no armature).
-pub fn robot(spec: &str, tip: Option<&str>, torque: TorqueSide) -> anyhow::Result<Robot> {
-    robot_of(spec, super::robot_arg::load(spec, tip)?, torque)
-}
-
-fn robot_of(
-    spec: &str,
-    description: dynamics::description::RobotDescription,
-    torque: TorqueSide,
-) -> anyhow::Result<Robot> {
-    let description = match torque {
-        TorqueSide::Motor => description,
-        TorqueSide::Link => description.rigid(),
-    };
-    Robot::from_description(spec, description).map_err(|e| anyhow::anyhow!("--robot: {e}"))
 }
 
 struct ReplayTask<'a> {
@@ -140,7 +117,7 @@ impl ArmTask for ReplayTask<'_> {
             self.thresholds,
             [
                 &args.log.display().to_string(),
-                &args.robot,
+                &args.robot.robot,
                 &setup.model_name(),
                 &args.thresholds.display().to_string(),
             ],

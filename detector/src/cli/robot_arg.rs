@@ -2,6 +2,8 @@
 //! name, or a description file by path.
 
 use anyhow::{anyhow, bail};
+use detector::replay::TorqueSide;
+use detector::robot::Robot;
 use dynamics::description::{RobotDescription, UrdfOptions};
 use dynamics::robots;
 use std::path::Path;
@@ -45,4 +47,38 @@ pub fn load(robot: &str, tip: Option<&str>) -> anyhow::Result<RobotDescription> 
         (_, None) => RobotDescription::load(path),
     };
     loaded.map_err(|e| anyhow!("--robot: {e}"))
+}
+
+/// `--robot NAME|FILE [--tip LINK]` of the commands that read a robot's log.
+#[derive(Debug, clap::Args)]
+pub struct LogRobot {
+    /// A built-in robot or the path of a robot description file (.toml DH table or URDF
+    /// wrapper, .urdf).
+    #[arg(long, value_name = "NAME|FILE")]
+    pub robot: String,
+    /// For a .urdf file: the link the chain ends at.
+    #[arg(long, value_name = "LINK")]
+    pub tip: Option<String>,
+}
+
+impl LogRobot {
+    /// The description ([`load`]).
+    pub fn load(&self) -> anyhow::Result<RobotDescription> {
+        load(&self.robot, self.tip.as_deref())
+    }
+
+    /// The robot as a log of `torque` needs it ([`LogRobot::of`]).
+    pub fn robot(&self, torque: TorqueSide) -> anyhow::Result<Robot> {
+        self.of(self.load()?, torque)
+    }
+
+    /// The robot of `description` as a log of `torque` needs it: the description whole, or for
+    /// a joint-torque sensor's log the rigid bodies alone (no friction, no armature).
+    pub fn of(&self, description: RobotDescription, torque: TorqueSide) -> anyhow::Result<Robot> {
+        let description = match torque {
+            TorqueSide::Motor => description,
+            TorqueSide::Link => description.rigid(),
+        };
+        Robot::from_description(&self.robot, description).map_err(|e| anyhow!("--robot: {e}"))
+    }
 }
