@@ -93,6 +93,7 @@ pub fn interpret(
             (Node::Add(a, b), None) => v(a) + v(b),
             (Node::Sub(a, b), None) => v(a) - v(b),
             (Node::Mul(a, b), _) => v(a) * v(b),
+            (Node::Div(a, b), _) => v(a) / v(b),
             (Node::Clamp(a), _) => v(a).clamp(-1.0, 1.0),
         };
     }

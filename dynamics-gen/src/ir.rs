@@ -30,6 +30,8 @@ pub enum Input {
     Qd(usize),
     /// `qdd[i]` (0-based).
     Qdd(usize),
+    /// `tau[i]` (0-based).
+    Tau(usize),
 }
 
 /// One operation. Operands of commutative operations are ordered; constants are positive.
@@ -51,6 +53,8 @@ pub enum Node {
     Sub(NodeId, NodeId),
     /// `a · b`.
     Mul(NodeId, NodeId),
+    /// `a / b`.
+    Div(NodeId, NodeId),
     /// `a` clamped to \[−1, 1\]: the smoothed sign of the friction model (odd, so a negated
     /// operand is a negated clamp).
     Clamp(NodeId),
@@ -60,7 +64,9 @@ impl Node {
     /// The nodes this one is computed from.
     pub fn operands(self) -> impl Iterator<Item = NodeId> {
         let (a, b) = match self {
-            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => (Some(a), Some(b)),
+            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => {
+                (Some(a), Some(b))
+            }
             Node::Clamp(a) => (Some(a), None),
             Node::Const(_) | Node::Input(_) | Node::Trig { .. } => (None, None),
         };
@@ -205,6 +211,27 @@ impl Dag {
             _ => {}
         }
         self.commutative(x.node, y.node, sign, Node::Mul)
+    }
+
+    /// `x / y` (`0 / y = 0`, `x / (±1) = ±x`; constants fold; the signs come out in front,
+    /// `(−x) / y = −(x / y)`). A zero divisor folds only as a constant over a constant.
+    pub fn div(&mut self, x: Value, y: Value) -> Value {
+        let sign = x.neg != y.neg;
+        match (self.value(x), self.value(y)) {
+            (Some(a), Some(b)) => return self.constant(a / b),
+            (Some(0.0), None) => return self.constant(0.0),
+            (None, Some(b)) if b.abs() == 1.0 => {
+                return Value {
+                    node: x.node,
+                    neg: sign,
+                };
+            }
+            _ => {}
+        }
+        Value {
+            node: self.intern(Node::Div(x.node, y.node)),
+            neg: sign,
+        }
     }
 
     /// `x + y` when the two share a term with opposite signs (rule `cancel`:

@@ -21,8 +21,9 @@
 //! - `method` is the trait method's name, `Camel` the name of its type (`dynamics::function`)
 //!   and of the generator's function kind.
 //! - Each argument is a `&[f64; N]` named for what it holds: `q` (joint positions \[rad or
-//!   m\]), `qd` (velocities \[rad/s or m/s\]), `qdd` (accelerations \[rad/s² or m/s²\]); a
-//!   function may take none (`armature ()`: a model's constant).
+//!   m\]), `qd` (velocities \[rad/s or m/s\]), `qdd` (accelerations \[rad/s² or m/s²\]),
+//!   `tau` (joint torques or forces \[N·m or N\]); a function may take none (`armature ()`:
+//!   a model's constant).
 //! - A shape is `scalar` (`f64`), `vector` (`[f64; N]`), `matrix` (`[[f64; N]; N]`, by rows)
 //!   or the name of one of the `structs` (each field a `scalar`, `vector` or `matrix`).
 //! - `default` is `required` (every model implements it) or `derived` (the trait computes it
@@ -31,9 +32,11 @@
 //! - `stores` is `opaque` where the generated code passes each computed output entry through
 //!   `dynamics::hint::opaque` (measured faster for these, by keeping the vectorizer from
 //!   packing the stores) and `plain` elsewhere.
-//! - `masses` is `inertial` for a function of the links' inertial parameters (its rigid-body
-//!   part scales with them, as `dynamics::MassScaled` does; the armature's part does not) and
-//!   `drive` for one of the joints' drives alone (friction, armature: no scaling).
+//! - `masses` is `inertial` for a function linear in the links' inertial parameters (its
+//!   rigid-body part scales with them, as `dynamics::MassScaled` does; the armature's part
+//!   does not), `nonlinear` for one that is not (M⁻¹, q̈: `MassScaled` computes them by their
+//!   `derived` default from its scaled M, C, g) and `drive` for one of the joints' drives
+//!   alone (friction, armature: no scaling).
 
 //!
 //! Adding a function is one entry here plus its derivations: its generic recursion
@@ -88,6 +91,14 @@ macro_rules! dynamics_functions {
                 inverse_dynamics / InverseDynamics (q, qd, qdd) -> vector [derived, opaque, inertial];
                 /// M, C, g and T of one state together: the work of one detector cycle.
                 mcgt / Mcgt (q, qd) -> Mcgt [derived, plain, inertial];
+                /// The inverse of the inertia matrix, M⁻¹(q) = ∂q̈/∂τ, symmetric positive
+                /// definite (non-finite where M is not positive definite).
+                mass_matrix_inverse / MassMatrixInverse (q) -> matrix [derived, opaque, nonlinear];
+                /// Forward dynamics q̈ \[rad/s² or m/s²\] for the drive torques `tau`: the
+                /// solution of M(q) q̈ = τ − τ_F(q̇) − C(q, q̇) q̇ − g(q) (paper eq. 1 without
+                /// external torques), so that `forward_dynamics(q, qd, inverse_dynamics(q, qd,
+                /// qdd) + friction(qd)) = qdd`; non-finite where M is not positive definite.
+                forward_dynamics / ForwardDynamics (q, qd, tau) -> vector [derived, opaque, nonlinear];
                 /// Joint friction τ_F(q̇) \[N·m or N\] (paper eq. 1), per joint
                 /// F_v q̇ + F_c sat(q̇/ε) (`dynamics::friction`); zero for a frictionless arm.
                 /// Not part of `inverse_dynamics`: the drive torque is `inverse_dynamics` plus

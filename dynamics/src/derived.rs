@@ -4,7 +4,7 @@
 //! without friction or armature needs neither: their defaults are zero.
 
 use crate::DynamicsModel;
-use crate::linalg::{mat_t_vec, mat_vec};
+use crate::linalg::{cholesky_inverse, cholesky_solve, mat_t_vec, mat_vec};
 use crate::model::Mcgt;
 
 /// p = M q̇ (paper eq. 9).
@@ -62,6 +62,29 @@ pub fn mcgt<const N: usize, M: DynamicsModel<N> + ?Sized>(
         g: model.gravity(q),
         t: model.kinetic_energy(q, qd),
     }
+}
+
+/// M⁻¹ from the factorization M = L D Lᵀ, a column per unit vector; NaN everywhere when M is
+/// not positive definite.
+pub fn mass_matrix_inverse<const N: usize, M: DynamicsModel<N> + ?Sized>(
+    model: &M,
+    q: &[f64; N],
+) -> [[f64; N]; N] {
+    cholesky_inverse(&model.mass_matrix(q)).unwrap_or([[f64::NAN; N]; N])
+}
+
+/// q̈ solving M q̈ = τ − τ_F(q̇) − C q̇ − g by the factorization M = L D Lᵀ; NaN everywhere
+/// when M is not positive definite.
+pub fn forward_dynamics<const N: usize, M: DynamicsModel<N> + ?Sized>(
+    model: &M,
+    q: &[f64; N],
+    qd: &[f64; N],
+    tau: &[f64; N],
+) -> [f64; N] {
+    let nle = model.nle(q, qd);
+    let friction = model.friction(qd);
+    let rhs = core::array::from_fn(|i| tau[i] - friction[i] - nle[i]);
+    cholesky_solve(&model.mass_matrix(q), &rhs).unwrap_or([f64::NAN; N])
 }
 
 /// No friction.

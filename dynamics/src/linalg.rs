@@ -1,5 +1,5 @@
 //! Fixed-size linear algebra on stack arrays, for the models and the per-cycle paths that use
-//! them: a Cholesky solve with M(q), products of a matrix and a vector, dot and cross products.
+//! them: a Cholesky solve with M(q) and its inverse, products of a matrix and a vector, dot and cross products.
 //! Nothing here allocates.
 
 use core::fmt;
@@ -128,6 +128,23 @@ fn right_looking<const N: usize>(
         }
     }
     Ok(x)
+}
+
+/// The inverse of a symmetric positive definite `a` (only its lower triangle is read), a
+/// column per unit vector by [`cholesky_solve`].
+pub fn cholesky_inverse<const N: usize>(
+    a: &[[f64; N]; N],
+) -> Result<[[f64; N]; N], NotPositiveDefinite> {
+    let mut inverse = [[0.0; N]; N];
+    for j in 0..N {
+        let mut unit = [0.0; N];
+        unit[j] = 1.0;
+        let column = cholesky_solve(a, &unit)?;
+        for (row, x) in inverse.iter_mut().zip(column) {
+            row[j] = x;
+        }
+    }
+    Ok(inverse)
 }
 
 /// Σ_{k<len} x_k y_k.

@@ -10,7 +10,8 @@ use crate::function::Output;
 /// M, C, g, T, U, p and β are all linear in the links' inertial parameters, and the joints'
 /// armature adds a part that is not: each inertial function is `scale` times the wrapped
 /// model's, less `scale − 1` times the armature's part (the function of a model of the rotors
-/// alone), and friction and armature are the wrapped model's. This is how a generated model,
+/// alone), and friction and armature are the wrapped model's. M⁻¹ and the forward dynamics,
+/// which are not linear in them, come from the scaled M, C and g. This is how a generated model,
 /// whose constants are baked in at build time, serves `--mass-scale` exactly as a rebuilt
 /// description (`RobotDescription::with_mass_scale`) would.
 #[derive(Debug, Clone, PartialEq)]
@@ -89,7 +90,8 @@ impl<const N: usize> DynamicsModel<N> for Rotors<N> {
 }
 
 /// A method of [`MassScaled`]: an `inertial` function scaled without its armature's part, a
-/// `drive` function the wrapped model's.
+/// `nonlinear` one (M⁻¹, q̈) derived from the scaled ones, a `drive` function the wrapped
+/// model's.
 macro_rules! scaled_method {
     (inertial, $method:ident ($($argument:ident),*) -> $output:ident) => {
         fn $method(&self, $($argument: &[f64; N]),*) -> output_type!($output) {
@@ -101,6 +103,11 @@ macro_rules! scaled_method {
             }
             let rotors = Rotors { armature }.$method($($argument),*);
             whole.zip_entries(&rotors, &mut |x, r| scale * x + (1.0 - scale) * r)
+        }
+    };
+    (nonlinear, $method:ident ($($argument:ident),*) -> $output:ident) => {
+        fn $method(&self, $($argument: &[f64; N]),*) -> output_type!($output) {
+            crate::derived::$method(self, $($argument),*)
         }
     };
     (drive, $method:ident ($($argument:ident),*) -> $output:ident) => {

@@ -72,6 +72,10 @@ impl Body<'_> {
                 let (a, b) = (self.operand(a, Prec::Product), self.operand(b, Prec::Atom));
                 (quote!(#a * #b), Prec::Product)
             }
+            Node::Div(a, b) => {
+                let (a, b) = (self.operand(a, Prec::Product), self.operand(b, Prec::Atom));
+                (quote!(#a / #b), Prec::Product)
+            }
             Node::Clamp(a) => {
                 let a = self.operand(a, Prec::Atom);
                 (quote!(#a.clamp(-1.0, 1.0)), Prec::Atom)

@@ -98,10 +98,11 @@ fn header(spec: &ModelSpec) -> String {
         let count = program.function.op_count(spec.symbols);
         let _ = writeln!(
             out,
-            "//   {:<17} {:>4} adds {:>4} muls {:>2} sin_cos  {}",
+            "//   {:<19} {:>4} adds {:>4} muls {:>2} divs {:>2} sin_cos  {}",
             program.kind().name(),
             count.adds,
             count.muls,
+            count.divs,
             count.sin_cos,
             program.form
         );

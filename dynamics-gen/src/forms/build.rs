@@ -89,6 +89,10 @@ impl<'f, 'a> Builder<'f, 'a> {
         self.dag().leaf(Node::Input(Input::Qdd(i)))
     }
 
+    fn tau(&mut self, i: usize) -> Value {
+        self.dag().leaf(Node::Input(Input::Tau(i)))
+    }
+
     fn mass(&mut self, source: Mass) -> Matrix<'a> {
         match (source, &self.forms.closed.M) {
             (Mass::Closed, Some(m)) => Matrix::Closed(m),
@@ -170,6 +174,96 @@ impl<'f, 'a> Builder<'f, 'a> {
     fn nle_row(&mut self, c: &Matrix, g: &Vector, i: usize) -> Value {
         let gi = self.element(g, i);
         self.row(c, i, &mut |b: &mut Self, j| b.qd(j), gi, false, false)
+    }
+
+    /// n = C q̇ + g in `form`'s sources: Newton–Euler with q̈ = 0, or C's rows and g.
+    fn nle(&mut self, form: Form) -> Vec<Value> {
+        if form.newton_euler {
+            return self.tracer.inverse_dynamics(false, form.newton_euler_form);
+        }
+        let g = self.gravity(form.gravity);
+        let c = self.coriolis(form.coriolis);
+        (0..self.forms.n).map(|i| self.nle_row(&c, &g, i)).collect()
+    }
+
+    /// M with the joints' armature on its diagonal, factored as L D Lᵀ (L unit lower
+    /// triangular): `l[i][k]` = L_ik for k < i, and 1/d_k, by the left-looking order of
+    /// `dynamics::linalg::cholesky_solve` (each entry of L from the row products before it,
+    /// `scaled` = L_ik d_k saving a multiplication per term).
+    fn ldl(&mut self, source: Mass) -> (Vec<Vec<Value>>, Vec<Value>) {
+        let n = self.forms.n;
+        let m = self.mass(source);
+        let mut m = self.all_entries(&m);
+        for (i, &armature) in self.forms.model.armature.clone().iter().enumerate() {
+            let armature = self.dag().constant(armature);
+            m[i][i] = self.dag().add(m[i][i], armature);
+        }
+        let zero = self.dag().constant(0.0);
+        let one = self.dag().constant(1.0);
+        let mut l = vec![vec![zero; n]; n];
+        let mut scaled = vec![vec![zero; n]; n];
+        let mut inverse_d = vec![zero; n];
+        for j in 0..n {
+            let mut pivot = m[j][j];
+            for k in 0..j {
+                let term = self.dag().mul(l[j][k], scaled[j][k]);
+                pivot = self.dag().sub(pivot, term);
+            }
+            inverse_d[j] = self.dag().div(one, pivot);
+            for i in j + 1..n {
+                let mut entry = m[i][j];
+                for k in 0..j {
+                    let term = self.dag().mul(l[i][k], scaled[j][k]);
+                    entry = self.dag().sub(entry, term);
+                }
+                scaled[i][j] = entry;
+                l[i][j] = self.dag().mul(entry, inverse_d[j]);
+            }
+        }
+        (l, inverse_d)
+    }
+
+    /// x solving L D Lᵀ x = b: L y = b forward, then x = D⁻¹ y − Lᵀ x backward.
+    fn ldl_solve(&mut self, l: &[Vec<Value>], inverse_d: &[Value], b: Vec<Value>) -> Vec<Value> {
+        let n = b.len();
+        let mut x = b;
+        for i in 0..n {
+            for k in 0..i {
+                let term = self.dag().mul(l[i][k], x[k]);
+                x[i] = self.dag().sub(x[i], term);
+            }
+        }
+        for i in (0..n).rev() {
+            let mut xi = self.dag().mul(x[i], inverse_d[i]);
+            for k in i + 1..n {
+                let term = self.dag().mul(l[k][i], x[k]);
+                xi = self.dag().sub(xi, term);
+            }
+            x[i] = xi;
+        }
+        x
+    }
+
+    /// X = M⁻¹ from M = L D Lᵀ by X L = L⁻ᵀ D⁻¹, upper triangular with diagonal D⁻¹: for
+    /// j from the last column down and i ≥ j, X_ij = δ_ij/d_j − Σ_{k>j} X_ik L_kj, each
+    /// X_ik (k > j) known and X symmetric (Takahashi, Fagan & Chin 1973).
+    fn ldl_inverse(&mut self, l: &[Vec<Value>], inverse_d: &[Value]) -> Vec<Vec<Value>> {
+        let n = inverse_d.len();
+        let zero = self.dag().constant(0.0);
+        let mut x = vec![vec![zero; n]; n];
+        for j in (0..n).rev() {
+            for i in (j..n).rev() {
+                let mut entry = if i == j { inverse_d[j] } else { zero };
+                for k in j + 1..n {
+                    let x_ik = if i >= k { x[i][k] } else { x[k][i] };
+                    let term = self.dag().mul(x_ik, l[k][j]);
+                    entry = self.dag().sub(entry, term);
+                }
+                x[i][j] = entry;
+                x[j][i] = entry;
+            }
+        }
+        x
     }
 
     /// The joints' friction, F_v q̇ + F_c clamp(q̇ · (1/ε)) each, as `dynamics::friction`
@@ -266,6 +360,23 @@ impl<'f, 'a> Builder<'f, 'a> {
                 let m = self.mass(form.mass);
                 Outputs::Matrix(self.all_entries(&m))
             }
+            FunctionKind::MassMatrixInverse => {
+                let (l, inverse_d) = self.ldl(form.mass);
+                Outputs::Matrix(self.ldl_inverse(&l, &inverse_d))
+            }
+            FunctionKind::ForwardDynamics => {
+                let nle = self.nle(form);
+                let friction = self.friction();
+                let rhs = (0..n)
+                    .map(|i| {
+                        let tau = self.tau(i);
+                        let rhs = self.dag().sub(tau, friction[i]);
+                        self.dag().sub(rhs, nle[i])
+                    })
+                    .collect();
+                let (l, inverse_d) = self.ldl(form.mass);
+                Outputs::Vector(self.ldl_solve(&l, &inverse_d, rhs))
+            }
             FunctionKind::CoriolisMatrix => {
                 let c = self.coriolis(form.coriolis);
                 Outputs::Matrix(self.all_entries(&c))
@@ -313,18 +424,10 @@ impl<'f, 'a> Builder<'f, 'a> {
                     self.tracer.beta(&g, momenta == Momenta::Composite)
                 }
             }),
-            FunctionKind::Nle | FunctionKind::InverseDynamics if form.newton_euler => {
-                let accelerations = form.kind == FunctionKind::InverseDynamics;
-                Outputs::Vector(
-                    self.tracer
-                        .inverse_dynamics(accelerations, form.newton_euler_form),
-                )
+            FunctionKind::InverseDynamics if form.newton_euler => {
+                Outputs::Vector(self.tracer.inverse_dynamics(true, form.newton_euler_form))
             }
-            FunctionKind::Nle => {
-                let g = self.gravity(form.gravity);
-                let c = self.coriolis(form.coriolis);
-                Outputs::Vector((0..n).map(|i| self.nle_row(&c, &g, i)).collect())
-            }
+            FunctionKind::Nle => Outputs::Vector(self.nle(form)),
             FunctionKind::InverseDynamics => {
                 let g = self.gravity(form.gravity);
                 let c = self.coriolis(form.coriolis);

@@ -48,7 +48,15 @@ impl Forms<'_> {
         match kind {
             // The drives' functions have one form: their parameters.
             FunctionKind::Friction | FunctionKind::Armature => out.push(base),
-            FunctionKind::MassMatrix => out.extend(mass.iter().map(|&mass| Form { mass, ..base })),
+            FunctionKind::MassMatrix | FunctionKind::MassMatrixInverse => {
+                out.extend(mass.iter().map(|&mass| Form { mass, ..base }))
+            }
+            // M⁻¹ (τ − τ_F − n): every source of M with every form of n = C q̇ + g.
+            FunctionKind::ForwardDynamics => {
+                for nle in self.candidates(FunctionKind::Nle) {
+                    out.extend(mass.iter().map(|&mass| Form { mass, kind, ..nle }));
+                }
+            }
             FunctionKind::CoriolisMatrix => {
                 out.extend(coriolis.iter().map(|&coriolis| Form { coriolis, ..base }))
             }

@@ -9,15 +9,21 @@ use crate::program::Program;
 /// a nanosecond. A form that needs one angle more must save this many operations to win.
 pub const ANGLE_COST: usize = 40;
 
+/// What one division costs, in additions and multiplications: on the 2-core machine, a loop of
+/// independent divisions ran at 0.93 ns each against 0.18 ns for multiplications, 5.3×
+/// (`docs/generator.md`, "Division").
+pub const DIVISION_COST: usize = 5;
+
 impl Forms<'_> {
     /// The function `kind` in the candidate form with the fewest live operations, each sine
-    /// and cosine pair counted as [`ANGLE_COST`] of them (the first on ties), and that form.
+    /// and cosine pair counted as [`ANGLE_COST`] of them and each division as
+    /// [`DIVISION_COST`] (the first on ties), and that form.
     pub fn cheapest(&self, kind: FunctionKind) -> (Function, Form) {
         let mut best: Option<(usize, Function, Form)> = None;
         for form in self.candidates(kind) {
             let function = self.build(form);
             let ops = function.op_count(self.symbols);
-            let cost = ops.flops() + ANGLE_COST * ops.sin_cos;
+            let cost = ops.flops() + DIVISION_COST * ops.divs + ANGLE_COST * ops.sin_cos;
             if best.as_ref().is_none_or(|(c, ..)| cost < *c) {
                 best = Some((cost, function, form));
             }

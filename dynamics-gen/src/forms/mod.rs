@@ -108,7 +108,9 @@ impl Form {
             Kinetic::Recursive => true,
         };
         match self.kind {
-            FunctionKind::MassMatrix => mass,
+            FunctionKind::MassMatrix | FunctionKind::MassMatrixInverse => mass,
+            FunctionKind::ForwardDynamics if self.newton_euler => mass,
+            FunctionKind::ForwardDynamics => mass && coriolis && gravity,
             FunctionKind::CoriolisMatrix => coriolis,
             FunctionKind::Gravity => gravity,
             FunctionKind::KineticEnergy => kinetic,
@@ -151,6 +153,20 @@ impl fmt::Display for Form {
             FunctionKind::Friction => f.write_str("the joints' friction"),
             FunctionKind::Armature => f.write_str("the joints' armature"),
             FunctionKind::MassMatrix => f.write_str(mass(self.mass)),
+            FunctionKind::MassMatrixInverse => {
+                write!(f, "M = LDLᵀ inverted (M {})", mass(self.mass))
+            }
+            FunctionKind::ForwardDynamics => {
+                let nle = Form {
+                    kind: FunctionKind::Nle,
+                    ..*self
+                };
+                write!(
+                    f,
+                    "M = LDLᵀ solved for τ − τ_F − n (M {}, n {nle})",
+                    mass(self.mass)
+                )
+            }
             FunctionKind::CoriolisMatrix => f.write_str(c),
             FunctionKind::Gravity => f.write_str(gravity(self.gravity)),
             FunctionKind::KineticEnergy => f.write_str(&kinetic),

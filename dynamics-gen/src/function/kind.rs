@@ -15,6 +15,8 @@ pub(crate) enum Argument {
     Qd,
     /// Joint accelerations `qdd`.
     Qdd,
+    /// Joint torques or forces `tau`.
+    Tau,
 }
 
 impl Argument {
@@ -24,6 +26,7 @@ impl Argument {
             Argument::Q => "q",
             Argument::Qd => "qd",
             Argument::Qdd => "qdd",
+            Argument::Tau => "tau",
         }
     }
 }
@@ -35,6 +38,7 @@ impl Input {
             Input::Q(i) => (Argument::Q, i),
             Input::Qd(i) => (Argument::Qd, i),
             Input::Qdd(i) => (Argument::Qdd, i),
+            Input::Tau(i) => (Argument::Tau, i),
         }
     }
 }
@@ -85,6 +89,9 @@ macro_rules! argument {
     };
     (qdd) => {
         Argument::Qdd
+    };
+    (tau) => {
+        Argument::Tau
     };
 }
 

@@ -69,6 +69,8 @@ pub struct OpCount {
     pub adds: usize,
     /// Multiplications.
     pub muls: usize,
+    /// Divisions.
+    pub divs: usize,
     /// `sin_cos` calls (one per joint angle that occurs).
     pub sin_cos: usize,
 }
@@ -82,11 +84,11 @@ impl OpCount {
 
 impl fmt::Display for OpCount {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{} adds, {} muls, {} sin_cos",
-            self.adds, self.muls, self.sin_cos
-        )
+        write!(f, "{} adds, {} muls, ", self.adds, self.muls)?;
+        if self.divs > 0 {
+            write!(f, "{} divs, ", self.divs)?;
+        }
+        write!(f, "{} sin_cos", self.sin_cos)
     }
 }
 
@@ -144,6 +146,7 @@ impl Function {
             match self.dag.node(id) {
                 Node::Add(..) | Node::Sub(..) => count.adds += 1,
                 Node::Mul(..) => count.muls += 1,
+                Node::Div(..) => count.divs += 1,
                 Node::Clamp(..) => count.adds += 2,
                 Node::Trig { angle, .. } => angles.push(angle),
                 Node::Const(_) | Node::Input(_) => {}

@@ -21,6 +21,7 @@ fn generic<const N: usize>(
     q: &[f64; N],
     qd: &[f64; N],
     qdd: &[f64; N],
+    tau: &[f64; N],
 ) -> Vec<f64> {
     match kind {
         FunctionKind::MassMatrix => model.mass_matrix(q).as_flattened().to_vec(),
@@ -32,6 +33,8 @@ fn generic<const N: usize>(
         FunctionKind::Beta => model.beta(q, qd).to_vec(),
         FunctionKind::Nle => model.nle(q, qd).to_vec(),
         FunctionKind::InverseDynamics => model.inverse_dynamics(q, qd, qdd).to_vec(),
+        FunctionKind::MassMatrixInverse => model.mass_matrix_inverse(q).as_flattened().to_vec(),
+        FunctionKind::ForwardDynamics => model.forward_dynamics(q, qd, tau).to_vec(),
         FunctionKind::Friction => model.friction(qd).to_vec(),
         FunctionKind::Armature => model.armature().to_vec(),
         FunctionKind::Mcgt => {
@@ -43,6 +46,11 @@ fn generic<const N: usize>(
             v
         }
     }
+}
+
+/// ‖M‖_F ‖M⁻¹‖_F, an upper bound of M's condition number, by the generic path.
+fn condition<const N: usize>(model: &NewtonEuler<N>, q: &[f64; N]) -> f64 {
+    norm(model.mass_matrix(q).as_flattened()) * norm(model.mass_matrix_inverse(q).as_flattened())
 }
 
 /// Every candidate of every function of `robot`, with every closed form whatever the budget
@@ -85,8 +93,22 @@ fn every_form_of_pipeline_agrees<const N: usize>(
                 + norm(&reference.gravity(&q))
                 + reference.potential_energy(&q).abs()
                 + 1.0;
-            let expected = generic(&reference, kind, &q, &qd, &qdd);
-            let arguments: [(&str, &[f64]); 3] = [("q", &q), ("qd", &qd), ("qdd", &qdd)];
+            // The torque of (q, q̇, q̈), so that the forward dynamics is q̈.
+            let id = reference.inverse_dynamics(&q, &qd, &qdd);
+            let friction = reference.friction(&qd);
+            let tau: [f64; N] = std::array::from_fn(|i| id[i] + friction[i]);
+            let scale = match kind {
+                // A solve with M loses up to cond(M) times the rounding of its inputs.
+                FunctionKind::MassMatrixInverse => {
+                    condition(&reference, &q)
+                        * norm(reference.mass_matrix_inverse(&q).as_flattened())
+                }
+                FunctionKind::ForwardDynamics => condition(&reference, &q) * (norm(&qdd) + 1.0),
+                _ => scale,
+            };
+            let expected = generic(&reference, kind, &q, &qd, &qdd, &tau);
+            let arguments: [(&str, &[f64]); 4] =
+                [("q", &q), ("qd", &qd), ("qdd", &qdd), ("tau", &tau)];
             let run = |program| interpret(program, symbols, &arguments, Arithmetic::default());
             let first = run(&programs[0]);
             for program in &programs {

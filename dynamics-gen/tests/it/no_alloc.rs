@@ -32,6 +32,8 @@ fn generated_functions_do_not_allocate() {
             black_box(arm.momentum(q, qd));
             black_box(arm.beta(q, qd));
             black_box(arm.mcgt(q, qd));
+            black_box(arm.mass_matrix_inverse(q));
+            black_box(arm.forward_dynamics(q, qd, qd));
         }
     });
     assert_eq!(count, 0);

@@ -5,6 +5,7 @@
 use dynamics_gen::description::RobotDescription;
 use faer::{Col, Mat};
 
+use super::aba::{self, ArticulatedStep};
 use super::kinematics::{LinkPose, link_poses, link_velocities};
 use super::spatial::{Force, Motion, Vec3};
 use super::{NewtonEulerError, coriolis, crba, drive, energy, modified, momentum, rnea};
@@ -121,6 +122,35 @@ impl DynamicNewtonEuler {
         }))
     }
 
+    /// M⁻¹(q) by the articulated-body algorithm on unit torques, O(n²).
+    pub fn mass_matrix_inverse(&self, q: &[f64]) -> Result<Mat<f64>, NewtonEulerError> {
+        let poses = self.poses(q)?;
+        let armature = self.armature_values();
+        let mut steps = vec![ArticulatedStep::default(); self.dof()];
+        Ok(self.square(|minv| aba::mass_matrix_inverse(&poses, &armature, &mut steps, minv)))
+    }
+
+    /// Forward dynamics q̈ solving M q̈ = τ − τ_F(q̇) − C q̇ − g for the drive torques `tau`, by
+    /// the articulated-body algorithm, O(n).
+    pub fn forward_dynamics(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        tau: &[f64],
+    ) -> Result<Col<f64>, NewtonEulerError> {
+        self.check("qd", qd)?;
+        self.check("tau", tau)?;
+        let poses = self.poses(q)?;
+        let mut tau_f = vec![0.0; self.dof()];
+        drive::friction(&self.chain, qd, &mut tau_f);
+        let tau: Vec<f64> = tau.iter().zip(&tau_f).map(|(t, f)| t - f).collect();
+        let armature = self.armature_values();
+        let mut steps = vec![ArticulatedStep::default(); self.dof()];
+        Ok(self.column(|qdd| {
+            aba::forward_dynamics(&poses, &armature, qd, &tau, self.gravity, &mut steps, qdd)
+        }))
+    }
+
     /// Joint friction τ_F(q̇) (`dynamics::friction`).
     pub fn friction(&self, qd: &[f64]) -> Result<Col<f64>, NewtonEulerError> {
         self.check("qd", qd)?;
@@ -166,6 +196,10 @@ impl DynamicNewtonEuler {
             p: self.momentum_of(&state, qd),
             beta: self.beta_of(&state),
         })
+    }
+
+    fn armature_values(&self) -> Vec<f64> {
+        self.chain.iter().map(|joint| joint.armature).collect()
     }
 
     fn check(&self, argument: &'static str, values: &[f64]) -> Result<(), NewtonEulerError> {

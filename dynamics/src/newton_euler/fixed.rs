@@ -1,6 +1,7 @@
 //! [`NewtonEuler`]: the generic path for a chain whose number of joints N is known at compile
 //! time. Every call works on stack arrays and never allocates.
 
+use super::aba::{self, ArticulatedStep};
 use super::kinematics::{LinkPose, link_poses, link_velocities};
 use super::spatial::{Force, Motion};
 use super::{coriolis, crba, drive, energy, modified, momentum, rnea};
@@ -173,6 +174,37 @@ impl<const N: usize> DynamicsModel<N> for NewtonEuler<N> {
         coriolis::coriolis_matrix(&poses, &velocities, out.c.as_flattened_mut());
         rnea::gravity(&poses, self.chain.gravity, &mut out.g);
         out
+    }
+
+    /// M⁻¹ by the articulated-body algorithm on unit torques, O(n²).
+    fn mass_matrix_inverse(&self, q: &[f64; N]) -> [[f64; N]; N] {
+        let mut steps = [ArticulatedStep::default(); N];
+        let mut minv = [[0.0; N]; N];
+        aba::mass_matrix_inverse(
+            &self.poses(q),
+            &self.armature(),
+            &mut steps,
+            minv.as_flattened_mut(),
+        );
+        minv
+    }
+
+    /// q̈ by the articulated-body algorithm, O(n).
+    fn forward_dynamics(&self, q: &[f64; N], qd: &[f64; N], tau: &[f64; N]) -> [f64; N] {
+        let friction = self.friction(qd);
+        let tau = core::array::from_fn::<f64, N, _>(|i| tau[i] - friction[i]);
+        let mut steps = [ArticulatedStep::default(); N];
+        let mut qdd = [0.0; N];
+        aba::forward_dynamics(
+            &self.poses(q),
+            &self.armature(),
+            qd,
+            &tau,
+            self.chain.gravity,
+            &mut steps,
+            &mut qdd,
+        );
+        qdd
     }
 
     fn friction(&self, qd: &[f64; N]) -> [f64; N] {

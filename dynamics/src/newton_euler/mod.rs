@@ -10,6 +10,8 @@
 //! | g | Newton–Euler with q̇ = q̈ = 0 | O(n) |
 //! | T, U | one pass over the links (`energy`) | O(n) |
 //! | p = M q̇, β = g − Cᵀ q̇ | composite momenta (`momentum`) | O(n) |
+//! | q̈ of M q̈ = τ − τ_F − C q̇ − g | articulated bodies, Featherstone 1983 (`aba`) | O(n) |
+//! | M⁻¹ | articulated bodies on unit torques (`aba`) | O(n²) |
 //!
 //! Every recursion works in spatial vectors (`spatial`) of the base frame at the base
 //! origin: `kinematics` expresses each joint axis s_i and each link inertia I_i there once
@@ -23,6 +25,7 @@
 //! [`DynamicsModel`](crate::DynamicsModel), never allocates) and [`DynamicNewtonEuler`] with
 //! `faer` matrices for any n.
 
+mod aba;
 mod coriolis;
 mod crba;
 mod drive;

@@ -2,6 +2,7 @@
 
 mod common;
 mod drives;
+mod forward_dynamics;
 mod newton_euler;
 mod no_allocation;
 mod urdf_runtime;

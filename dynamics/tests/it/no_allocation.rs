@@ -29,8 +29,12 @@ fn newton_euler_calls_do_not_allocate() {
         black_box(arm.mcgt(&q, &qd));
         black_box(arm.inverse_dynamics(&q, &qd, &qdd));
         black_box(arm.modified_newton_euler(&q, &qd, &qd, &qdd));
+        black_box(arm.mass_matrix_inverse(&q));
+        black_box(arm.forward_dynamics(&q, &qd, &qdd));
         black_box(scaled.mcgt(&q, &qd));
         black_box(scaled.beta(&q, &qd));
+        black_box(scaled.mass_matrix_inverse(&q));
+        black_box(scaled.forward_dynamics(&q, &qd, &qdd));
     });
     assert_eq!(count, 0, "the fixed-size Newton–Euler path allocated");
 }

@@ -405,6 +405,25 @@ pub fn compare_models<const N: usize>(
         let friction = reference.friction(qd);
         let f_scale = norm(&friction).max(1.0);
         assert_close("friction", &model.friction(qd), &friction, f_scale, tol);
+        // A solve with M loses up to cond(M) ≤ ‖M‖_F ‖M⁻¹‖_F times its inputs' rounding.
+        let minv = reference.mass_matrix_inverse(q);
+        let minv_scale = norm(minv.as_flattened());
+        let condition = m_scale * minv_scale;
+        assert_close(
+            "M⁻¹",
+            model.mass_matrix_inverse(q).as_flattened(),
+            minv.as_flattened(),
+            condition * minv_scale,
+            tol,
+        );
+        let drive: [f64; N] = std::array::from_fn(|i| tau[i] + friction[i]);
+        assert_close(
+            "q̈",
+            &model.forward_dynamics(q, qd, &drive),
+            &reference.forward_dynamics(q, qd, &drive),
+            condition * (norm(&qdd) + 1.0),
+            tol,
+        );
         let armature = reference.armature();
         assert_close("armature", &model.armature(), &armature, 1.0, tol);
     }
