@@ -12,7 +12,6 @@
 //! `ESTIMATOR/ROBOT-MODEL`; 13 s of real time over this time is the speed-up. Group `run`: the
 //! same with the detection and identification that follow.
 
-use dynamics::friction::JointFriction;
 use std::hint::black_box;
 
 use clap::ValueEnum as _;
@@ -254,8 +253,7 @@ fn plant(c: &mut Criterion) {
             b.iter(|| {
                 i = (i + 1) & (SAMPLES - 1);
                 let (state, _) = &samples[i];
-                let mut plant =
-                    Plant::new(model.clone(), [JointFriction::NONE; 3], tip.clone(), *state);
+                let mut plant = Plant::new(model.clone(), tip.clone(), *state);
                 plant
                     .advance(
                         &forces,

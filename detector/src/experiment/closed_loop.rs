@@ -13,9 +13,9 @@ use detector_core::collision::{Arming, Detector, EnergyThreshold};
 use detector_core::control::{FeedbackLinearization, Reference};
 use detector_core::cycle::DetectorCycle;
 use detector_core::residual::{EnergyResidual, MomentumResidual};
-use dynamics::MassScaled;
 use dynamics::friction::JointFriction;
 use dynamics::number::Short;
+use dynamics::{DynamicsModel, NewtonEuler};
 
 /// The largest h·k/λ the plant's RK4 steps take, for a step h \[s\], a friction slope k
 /// \[N·m·s/rad\] and an inertia λ \[kg·m²\] about the joint: within RK4's stability interval on
@@ -78,14 +78,46 @@ fn plant_friction<M: NominalModel<N>, const N: usize>(
     Ok(friction)
 }
 
+/// The true arm's dynamics: the nominal model itself where the plant is exactly the nominal
+/// arm (no mass scaling, the description's friction), so that a generated model simulates
+/// itself; otherwise the generic path on the plant's own description (its masses scaled, its
+/// friction the plant's).
+#[derive(Debug, Clone)]
+enum PlantModel<M, const N: usize> {
+    Nominal(M),
+    Own(NewtonEuler<N>),
+}
+
+impl<M: NominalModel<N>, const N: usize> PlantModel<M, N> {
+    fn new(
+        setup: &Setup<M, N>,
+        mass_scale: f64,
+        friction: [JointFriction; N],
+    ) -> Result<Self, String> {
+        let description = setup.robot().description();
+        let nominal_friction = description.joints.iter().map(|joint| joint.friction);
+        if mass_scale == 1.0 && nominal_friction.eq(friction) {
+            return Ok(PlantModel::Nominal(setup.model().clone()));
+        }
+        let mut own = description
+            .with_mass_scale(mass_scale)
+            .map_err(|error| error.to_string())?;
+        for (joint, friction) in own.joints.iter_mut().zip(friction) {
+            joint.friction = friction;
+        }
+        NewtonEuler::new(&own)
+            .map(PlantModel::Own)
+            .map_err(|error| error.to_string())
+    }
+}
+
 /// One scenario's closed loop (plant, contacts, encoders, detector cycle, desired motion),
 /// built once and simulated under any forces, encoders and collision detector.
 pub(super) struct ClosedLoop<'a, M, const N: usize> {
     scenario: &'a Scenario,
     estimator: EstimatorKind,
     model: &'a M,
-    plant_model: MassScaled<M>,
-    plant_friction: [JointFriction; N],
+    plant_model: PlantModel<M, N>,
     contacts: Contacts<N>,
     k0: f64,
     q0: [f64; N],
@@ -193,9 +225,8 @@ impl<'a, M: NominalModel<N>, const N: usize> ClosedLoop<'a, M, N> {
             scenario,
             estimator,
             model: setup.model(),
-            plant_model: MassScaled::new(setup.model().clone(), scenario.plant.mass_scale)
-                .map_err(|error| setup_error(error.to_string()))?,
-            plant_friction,
+            plant_model: PlantModel::new(setup, scenario.plant.mass_scale, plant_friction)
+                .map_err(setup_error)?,
             contacts: Contacts::new(tip_point, force_points),
             k0,
             q0,
@@ -241,16 +272,28 @@ impl<'a, M: NominalModel<N>, const N: usize> ClosedLoop<'a, M, N> {
         sensor: &SensorSection,
         detector: Detector<N>,
     ) -> Result<Vec<Row<N>>, ExperimentError> {
+        match &self.plant_model {
+            PlantModel::Nominal(model) => {
+                self.simulate_with(model.clone(), forces, sensor, detector)
+            }
+            PlantModel::Own(model) => self.simulate_with(model.clone(), forces, sensor, detector),
+        }
+    }
+
+    /// [`Self::simulate`] with the true arm's dynamics `plant_model`.
+    fn simulate_with<P: DynamicsModel<N>>(
+        &self,
+        plant_model: P,
+        forces: &ForceSchedule,
+        sensor: &SensorSection,
+        detector: Detector<N>,
+    ) -> Result<Vec<Row<N>>, ExperimentError> {
         let scenario = self.scenario;
-        let mut plant = Plant::new(
-            self.plant_model.clone(),
-            self.plant_friction,
-            self.contacts.clone(),
-            State {
-                q: self.q0,
-                qd: self.qd0,
-            },
-        );
+        let initial = State {
+            q: self.q0,
+            qd: self.qd0,
+        };
+        let mut plant = Plant::new(plant_model, self.contacts.clone(), initial);
         let estimator = self
             .estimator
             .estimator(self.k0)

@@ -13,7 +13,7 @@ pub mod plant;
 
 pub use contact::{ContactModel, Contacts};
 pub use force::{AppliedForce, ForceError, ForceSchedule, ForceShape, Side};
-pub use plant::{Plant, State};
+pub use plant::{NonFiniteAcceleration, Plant, State};
 
 use crate::sensor::Encoders;
 use detector_core::control::Reference;
@@ -241,7 +241,7 @@ where
                     timing.time(k + 1),
                     timing.plant_substeps,
                 )
-                .map_err(|error| diverged(not_positive_definite("true", error)))?;
+                .map_err(|error| diverged(error.to_string()))?;
         }
     }
     Ok(rows)

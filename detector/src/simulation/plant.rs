@@ -1,15 +1,17 @@
 //! The ground-truth robot: the *true* dynamics model (which may differ from the controller's
-//! nominal one, e.g. +5 % link masses) and its own joint friction τ_F (which may differ from
-//! the model's), driven by the held commanded torque and the external forces at their contact
-//! points, τ_ext = Σ Jₖᵀ(q) fₖ (paper eq. 6 with no moment), integrated by RK4 with forward
-//! dynamics q̈ = M⁻¹(τ_m + τ_ext − τ_F(q̇) − C q̇ − g) (paper eq. 1) through a Cholesky solve.
-#![allow(non_snake_case)]
+//! nominal one, e.g. +5 % link masses, and carries the plant's own joint friction τ_F), driven
+//! by the held commanded torque and the external forces at their contact points,
+//! τ_ext = Σ Jₖᵀ(q) fₖ (paper eq. 6 with no moment), integrated by RK4 with the model's
+//! forward dynamics q̈ = M⁻¹(τ_m + τ_ext − τ_F(q̇) − C q̇ − g) (paper eq. 1), the library's
+//! [`DynamicsModel::forward_dynamics`].
+
+use std::fmt;
 
 use super::contact::ContactModel;
 use super::force::{ForceSchedule, Side};
+use detector_core::parameter::Shorts;
 use dynamics::DynamicsModel;
-use dynamics::friction::{JointFriction, joint_friction};
-use dynamics::linalg::{NotPositiveDefinite, cholesky_solve, mat_vec};
+use dynamics::linalg::all_finite;
 
 /// Joint positions \[rad\] and velocities \[rad/s\] of the plant.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -20,22 +22,42 @@ pub struct State<const N: usize> {
     pub qd: [f64; N],
 }
 
-/// The true robot: its model, its joint friction, where the forces act, and its state.
+/// The plant's forward dynamics gave an acceleration that is not finite: its inertia matrix
+/// is not positive definite there, or the state or the torque is not finite.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NonFiniteAcceleration<const N: usize> {
+    /// The state it was evaluated at.
+    pub state: State<N>,
+}
+
+impl<const N: usize> fmt::Display for NonFiniteAcceleration<N> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "true arm's forward dynamics not finite at q = {} rad, q̇ = {} rad/s (inertia matrix not positive definite, or a non-finite torque)",
+            Shorts::rounded(&self.state.q, 3),
+            Shorts::rounded(&self.state.qd, 3)
+        )
+    }
+}
+
+impl<const N: usize> std::error::Error for NonFiniteAcceleration<N> {}
+
+/// The true robot: its model (rigid bodies, armature and joint friction), where the forces
+/// act, and its state.
 #[derive(Debug, Clone)]
 pub struct Plant<P, K, const N: usize> {
     model: P,
-    friction: [JointFriction; N],
     contact: K,
     state: State<N>,
 }
 
 impl<P: DynamicsModel<N>, K: ContactModel<N>, const N: usize> Plant<P, K, N> {
-    /// A plant at `initial` with the true `model` (its rigid bodies and armature), the true
-    /// joint `friction` and the forces acting as `contact` says.
-    pub fn new(model: P, friction: [JointFriction; N], contact: K, initial: State<N>) -> Self {
+    /// A plant at `initial` with the true `model` (its rigid bodies, armature and friction)
+    /// and the forces acting as `contact` says.
+    pub fn new(model: P, contact: K, initial: State<N>) -> Self {
         Plant {
             model,
-            friction,
             contact,
             state: initial,
         }
@@ -64,15 +86,15 @@ impl<P: DynamicsModel<N>, K: ContactModel<N>, const N: usize> Plant<P, K, N> {
         tau_m: &[f64; N],
         forces: &ForceSchedule,
         (t, side): (f64, Side),
-    ) -> Result<[f64; N], NotPositiveDefinite> {
+    ) -> Result<[f64; N], NonFiniteAcceleration<N>> {
         let tau_ext = self.contact.external_torque(&state.q, forces, t, side);
-        // One fused evaluation (the kinetic energy it also returns is not needed here).
-        let terms = self.model.mcgt(&state.q, &state.qd);
-        let coriolis = mat_vec(&terms.c, &state.qd);
-        let friction = joint_friction(&self.friction, &state.qd);
-        let rhs: [f64; N] =
-            std::array::from_fn(|i| tau_m[i] + tau_ext[i] - friction[i] - coriolis[i] - terms.g[i]);
-        cholesky_solve(&terms.m, &rhs)
+        let tau: [f64; N] = std::array::from_fn(|i| tau_m[i] + tau_ext[i]);
+        let qdd = self.model.forward_dynamics(&state.q, &state.qd, &tau);
+        if all_finite(&qdd) {
+            Ok(qdd)
+        } else {
+            Err(NonFiniteAcceleration { state: *state })
+        }
     }
 
     /// Advances the state over [t0, t0 + h] with the constant `tau_m` by one classical RK4
@@ -85,7 +107,7 @@ impl<P: DynamicsModel<N>, K: ContactModel<N>, const N: usize> Plant<P, K, N> {
         tau_m: &[f64; N],
         t0: f64,
         h: f64,
-    ) -> Result<(), NotPositiveDefinite> {
+    ) -> Result<(), NonFiniteAcceleration<N>> {
         let s0 = self.state;
         let f_start = (t0, Side::After);
         let f_middle = (t0 + 0.5 * h, Side::After);
@@ -94,12 +116,13 @@ impl<P: DynamicsModel<N>, K: ContactModel<N>, const N: usize> Plant<P, K, N> {
             q: std::array::from_fn(|i| s0.q[i] + by * k.q[i]),
             qd: std::array::from_fn(|i| s0.qd[i] + by * k.qd[i]),
         };
-        let derivative = |s: &State<N>, at: (f64, Side)| -> Result<State<N>, NotPositiveDefinite> {
-            Ok(State {
-                q: s.qd,
-                qd: self.acceleration(s, tau_m, forces, at)?,
-            })
-        };
+        let derivative =
+            |s: &State<N>, at: (f64, Side)| -> Result<State<N>, NonFiniteAcceleration<N>> {
+                Ok(State {
+                    q: s.qd,
+                    qd: self.acceleration(s, tau_m, forces, at)?,
+                })
+            };
         let k1 = derivative(&s0, f_start)?;
         let k2 = derivative(&shifted(0.5 * h, &k1), f_middle)?;
         let k3 = derivative(&shifted(0.5 * h, &k2), f_middle)?;
@@ -123,7 +146,7 @@ impl<P: DynamicsModel<N>, K: ContactModel<N>, const N: usize> Plant<P, K, N> {
         t0: f64,
         t1: f64,
         substeps: u32,
-    ) -> Result<(), NotPositiveDefinite> {
+    ) -> Result<(), NonFiniteAcceleration<N>> {
         let n = f64::from(substeps.max(1));
         for j in 0..substeps.max(1) {
             let a = t0 + (t1 - t0) * f64::from(j) / n;

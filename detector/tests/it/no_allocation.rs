@@ -5,7 +5,6 @@
 //! replay, whose allocations do not grow with the log's length. The detector cycle's own test
 //! is the core's (`detector-core/tests/it/no_allocation.rs`).
 
-use dynamics::friction::JointFriction;
 use std::hint::black_box;
 
 use detector::kinematics::{
@@ -98,7 +97,6 @@ fn a_plant_interval_does_not_allocate() {
     let forces = ForceSchedule::new(vec![push(0.0, [0.0, -20.0, -15.0])]).unwrap();
     let mut plant = Plant::new(
         dynamics::Elbow3R,
-        [JointFriction::NONE; 3],
         tip,
         State {
             q: [0.4, 0.3, -0.6],
@@ -133,7 +131,6 @@ fn a_seven_joint_plant_with_forces_on_two_links_does_not_allocate() {
     let q = [0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.8];
     let mut plant = Plant::new(
         dynamics::generated::Panda7,
-        [JointFriction::NONE; 7],
         contacts.clone(),
         State { q, qd: [0.1; 7] },
     );

@@ -6,7 +6,6 @@ use detector::kinematics::ContactPoint;
 use detector::simulation::{ForceSchedule, Plant, State};
 use detector_core::estimate::{ReducedOrderObserver, VelocityEstimator};
 use dynamics::DynamicsModel;
-use dynamics::friction::JointFriction;
 use dynamics::linalg::norm;
 use symdyn_test_support::models::PlanarTwoLink;
 
@@ -36,7 +35,7 @@ fn error_decays_at_the_gain_rate_on_a_swinging_arm() {
         q: [0.3, 0.5],
         qd: [0.8, -0.6],
     };
-    let mut plant = Plant::new(model, [JointFriction::NONE; 2], NoContact, initial);
+    let mut plant = Plant::new(model, NoContact, initial);
     let no_force = ForceSchedule::default();
     let error = |observer: &mut ReducedOrderObserver<2>, state: &State<2>| {
         let qd_hat = observer.estimate(&state.q, dt);
@@ -72,7 +71,6 @@ fn error_converges_exponentially_from_zero_estimate() {
     let q0 = common::initial_q(&scenario);
     let mut plant = Plant::new(
         model,
-        [JointFriction::NONE; 3],
         setup.point("link3", [0.0; 3]).unwrap(),
         State {
             q: q0,
