@@ -1,14 +1,16 @@
 //! Generated vs generic dynamics of every built-in arm with a benchmark: criterion groups
-//! `elbow3r` (the Table 1 arm), `puma560` (6 joints) and `panda7` (7 joints, full inertia
-//! tensors), ids `QUANTITY/MODEL` so that the generated model and `NewtonEuler<N>` sit side by
-//! side in one report. Quantities: M, C, g, T, C q̇ + g (`nle`), τ (`tau`), β, and the fused
-//! M, C, g, T of one state (`mcgt`, the work of one detector cycle).
+//! `elbow3r` (the Table 1 arm), `puma560` (6 joints), `panda7` (7 joints, full inertia
+//! tensors) and `panda7_urdf` (the same arm from its URDF, in the file's frames), ids
+//! `QUANTITY/MODEL` so that the generated model and `NewtonEuler<N>` sit side by side in one
+//! report. Quantities: M, C, g, T, C q̇ + g (`nle`), τ (`tau`), β, the fused M, C, g, T of one
+//! state (`mcgt`, the work of one detector cycle), M⁻¹ (`minv`) and the forward dynamics q̈
+//! (`fd`).
 
 use std::hint::black_box;
 
 use criterion::measurement::WallTime;
 use criterion::{BenchmarkGroup, BenchmarkId, Criterion, criterion_group, criterion_main};
-use dynamics::generated::{Panda7, Puma560};
+use dynamics::generated::{Panda7, Panda7Urdf, Puma560};
 use dynamics::{DynamicsModel, Elbow3R, NewtonEuler, robots};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -51,10 +53,12 @@ enum Quantity {
     Tau,
     Beta,
     Mcgt,
+    Minv,
+    Fd,
 }
 
 impl Quantity {
-    const ALL: [Quantity; 8] = [
+    const ALL: [Quantity; 10] = [
         Quantity::M,
         Quantity::C,
         Quantity::G,
@@ -63,6 +67,8 @@ impl Quantity {
         Quantity::Tau,
         Quantity::Beta,
         Quantity::Mcgt,
+        Quantity::Minv,
+        Quantity::Fd,
     ];
 
     /// The first part of its benchmark ids.
@@ -76,6 +82,8 @@ impl Quantity {
             Quantity::Tau => "tau",
             Quantity::Beta => "beta",
             Quantity::Mcgt => "mcgt",
+            Quantity::Minv => "minv",
+            Quantity::Fd => "fd",
         }
     }
 }
@@ -135,6 +143,16 @@ fn bench_quantity<const N: usize>(
                 keep(&model.mcgt(q, qd));
             })
         }),
+        Quantity::Minv => group.bench_function(id, |b| {
+            b.iter(|| keep(&model.mass_matrix_inverse(&state().0)))
+        }),
+        // The third part of a state as the torque [N·m].
+        Quantity::Fd => group.bench_function(id, |b| {
+            b.iter(|| {
+                let (q, qd, tau) = state();
+                keep(&model.forward_dynamics(q, qd, tau));
+            })
+        }),
     };
 }
 
@@ -165,5 +183,9 @@ fn panda7(c: &mut Criterion) {
     bench_arm::<7>(c, "panda7", &Panda7);
 }
 
-criterion_group!(benches, elbow3r, puma560, panda7);
+fn panda7_urdf(c: &mut Criterion) {
+    bench_arm::<7>(c, "panda7_urdf", &Panda7Urdf);
+}
+
+criterion_group!(benches, elbow3r, puma560, panda7, panda7_urdf);
 criterion_main!(benches);
