@@ -95,6 +95,7 @@ pub fn interpret(
             (Node::Mul(a, b), _) => v(a) * v(b),
             (Node::Div(a, b), _) => v(a) / v(b),
             (Node::Clamp(a), _) => v(a).clamp(-1.0, 1.0),
+            (Node::SignSlope(a), _) => dynamics_shared::friction::smoothed_sign_slope(v(a)),
         };
     }
     function

@@ -58,6 +58,9 @@ pub enum Node {
     /// `a` clamped to \[−1, 1\]: the smoothed sign of the friction model (odd, so a negated
     /// operand is a negated clamp).
     Clamp(NodeId),
+    /// The clamp's slope: 1 inside (−1, 1), 0 outside and on its edges (even, so a negated
+    /// operand gives the same slope).
+    SignSlope(NodeId),
 }
 
 impl Node {
@@ -67,7 +70,7 @@ impl Node {
             Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => {
                 (Some(a), Some(b))
             }
-            Node::Clamp(a) => (Some(a), None),
+            Node::Clamp(a) | Node::SignSlope(a) => (Some(a), None),
             Node::Const(_) | Node::Input(_) | Node::Trig { .. } => (None, None),
         };
         a.into_iter().chain(b)
@@ -143,6 +146,14 @@ impl Dag {
             node: self.intern(Node::Clamp(x.node)),
             neg: x.neg,
         }
+    }
+
+    /// The slope of `x`'s clamp (a constant folds; `slope(−x) = slope(x)`).
+    pub fn sign_slope(&mut self, x: Value) -> Value {
+        if let Some(c) = self.value(x) {
+            return self.constant(dynamics_shared::friction::smoothed_sign_slope(c));
+        }
+        self.leaf(Node::SignSlope(x.node))
     }
 
     /// `x + y` (rule `add_zero`: `x + 0 = x`; constants fold, also into a sum that holds one,
@@ -232,6 +243,54 @@ impl Dag {
             node: self.intern(Node::Div(x.node, y.node)),
             neg: sign,
         }
+    }
+
+    /// `values` with each input for which `replace` gives a value replaced by it, the nodes
+    /// that depend on one rebuilt through the folding constructors.
+    pub fn substitute(
+        &mut self,
+        values: &[Value],
+        replace: impl Fn(Input) -> Option<Value>,
+    ) -> Vec<Value> {
+        let len = self.len();
+        let mut rebuilt: Vec<Option<Value>> = vec![None; len];
+        for id in 0..len as NodeId {
+            let node = self.node(id);
+            let operand = |a: NodeId, rebuilt: &[Option<Value>]| {
+                rebuilt[a as usize].unwrap_or(Value {
+                    node: a,
+                    neg: false,
+                })
+            };
+            if let Node::Input(input) = node {
+                rebuilt[id as usize] = replace(input);
+                continue;
+            }
+            if !node.operands().any(|a| rebuilt[a as usize].is_some()) {
+                continue;
+            }
+            rebuilt[id as usize] = Some(match node {
+                Node::Add(a, b) => self.add(operand(a, &rebuilt), operand(b, &rebuilt)),
+                Node::Sub(a, b) => self.sub(operand(a, &rebuilt), operand(b, &rebuilt)),
+                Node::Mul(a, b) => self.mul(operand(a, &rebuilt), operand(b, &rebuilt)),
+                Node::Div(a, b) => self.div(operand(a, &rebuilt), operand(b, &rebuilt)),
+                Node::Clamp(a) => self.clamp(operand(a, &rebuilt)),
+                Node::SignSlope(a) => self.sign_slope(operand(a, &rebuilt)),
+                Node::Const(_) | Node::Input(_) | Node::Trig { .. } => {
+                    unreachable!("leaves have no operands")
+                }
+            });
+        }
+        values
+            .iter()
+            .map(|v| match rebuilt[v.node as usize] {
+                Some(r) => Value {
+                    node: r.node,
+                    neg: r.neg != v.neg,
+                },
+                None => *v,
+            })
+            .collect()
     }
 
     /// `x + y` when the two share a term with opposite signs (rule `cancel`:

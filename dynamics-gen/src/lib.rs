@@ -102,6 +102,8 @@ pub mod description;
 #[cfg(feature = "codegen")]
 mod derive;
 #[cfg(feature = "codegen")]
+mod differentiate;
+#[cfg(feature = "codegen")]
 mod emit;
 #[cfg(feature = "codegen")]
 mod forms;

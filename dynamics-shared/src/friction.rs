@@ -39,6 +39,14 @@ impl JointFriction {
     pub fn torque(&self, qd: f64) -> f64 {
         self.viscous * qd + self.coulomb * smoothed_sign(qd * (1.0 / self.width))
     }
+
+    /// dτ_F/dq̇ = F_v + (F_c/ε) sat′(q̇/ε) at `qd`: F_v + F_c/ε inside the band, F_v outside
+    /// (and on its edges, the flat side), the same products as [`Self::torque`].
+    #[inline]
+    pub fn slope(&self, qd: f64) -> f64 {
+        let inverse_width = 1.0 / self.width;
+        self.viscous + self.coulomb * inverse_width * smoothed_sign_slope(qd * inverse_width)
+    }
 }
 
 /// The default half-width ε of the band across which the sign of q̇ is smoothed: 0.01 rad/s
@@ -49,6 +57,18 @@ pub const DEFAULT_WIDTH: f64 = 0.01;
 #[inline]
 pub fn smoothed_sign(x: f64) -> f64 {
     x.clamp(-1.0, 1.0)
+}
+
+/// sat′(x): 1 inside the band |x| < 1, 0 outside and on its edges (NaN stays NaN).
+#[inline]
+pub fn smoothed_sign_slope(x: f64) -> f64 {
+    if x.is_nan() {
+        x
+    } else if x.abs() < 1.0 {
+        1.0
+    } else {
+        0.0
+    }
 }
 
 /// τ_F of every joint at the joint velocities `qd`.
@@ -74,6 +94,20 @@ mod tests {
         assert_eq!(JOINT.torque(0.0), 0.0);
         assert!((JOINT.torque(0.05) - (0.025 + 1.0)).abs() < 1e-15);
         assert!((JOINT.torque(-0.05) + (0.025 + 1.0)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn the_slope_is_the_derivative_of_the_torque() {
+        // Central differences away from the band's edges (τ_F is piecewise linear, so they
+        // are exact up to rounding).
+        for qd in [-3.0, -0.07, -0.01, 0.0, 0.03, 0.099, 2.5] {
+            let h = 1e-4;
+            let difference = (JOINT.torque(qd + h) - JOINT.torque(qd - h)) / (2.0 * h);
+            assert!((JOINT.slope(qd) - difference).abs() < 1e-9, "{qd}");
+        }
+        assert_eq!(JOINT.slope(0.0), 0.5 + 2.0 / 0.1);
+        assert_eq!(JOINT.slope(0.1), 0.5, "the band's edge takes the flat side");
+        assert!(JOINT.slope(f64::NAN).is_nan());
     }
 
     #[test]

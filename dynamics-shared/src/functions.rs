@@ -62,6 +62,24 @@ macro_rules! dynamics_functions {
                     /// Kinetic energy T \[J\].
                     t: scalar,
                 }
+                /// The partial derivatives of the inverse dynamics τ(q, q̇, q̈) at one state,
+                /// `[i][j]` = ∂τᵢ/∂xⱼ (∂τ/∂q̈ is M).
+                InverseDynamicsDerivatives {
+                    /// ∂τ/∂q \[N·m/rad, N/m, …\].
+                    dtau_dq: matrix,
+                    /// ∂τ/∂q̇ \[N·m·s/rad, …\].
+                    dtau_dqd: matrix,
+                }
+                /// The partial derivatives of the forward dynamics q̈(q, q̇, τ) at one state,
+                /// `[i][j]` = ∂q̈ᵢ/∂xⱼ, friction's included.
+                ForwardDynamicsDerivatives {
+                    /// ∂q̈/∂q \[1/s²\].
+                    dqdd_dq: matrix,
+                    /// ∂q̈/∂q̇ \[1/s\].
+                    dqdd_dqd: matrix,
+                    /// ∂q̈/∂τ = M⁻¹(q).
+                    minv: matrix,
+                }
             }
             functions {
                 /// Inertia matrix M(q), symmetric positive definite, the joints' armature on its
@@ -99,11 +117,27 @@ macro_rules! dynamics_functions {
                 /// external torques), so that `forward_dynamics(q, qd, inverse_dynamics(q, qd,
                 /// qdd) + friction(qd)) = qdd`; non-finite where M is not positive definite.
                 forward_dynamics / ForwardDynamics (q, qd, tau) -> vector [derived, opaque, nonlinear];
+                /// ∂τ/∂q and ∂τ/∂q̇ of `inverse_dynamics` at (q, q̇, q̈). The default takes
+                /// central differences (`dynamics::derived`); the generic and generated models
+                /// compute them exactly.
+                inverse_dynamics_derivatives / InverseDynamicsDerivatives (q, qd, qdd)
+                    -> InverseDynamicsDerivatives [derived, plain, inertial];
+                /// ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M⁻¹ of `forward_dynamics` at (q, q̇, τ): at
+                /// q̈ = `forward_dynamics(q, qd, tau)`, ∂q̈/∂q = −M⁻¹ ∂τ/∂q and
+                /// ∂q̈/∂q̇ = −M⁻¹ (∂τ/∂q̇ + ∂τ_F/∂q̇), with the smoothed slope of friction
+                /// (`dynamics::friction::JointFriction::slope`).
+                forward_dynamics_derivatives / ForwardDynamicsDerivatives (q, qd, tau)
+                    -> ForwardDynamicsDerivatives [derived, plain, nonlinear];
                 /// Joint friction τ_F(q̇) \[N·m or N\] (paper eq. 1), per joint
                 /// F_v q̇ + F_c sat(q̇/ε) (`dynamics::friction`); zero for a frictionless arm.
                 /// Not part of `inverse_dynamics`: the drive torque is `inverse_dynamics` plus
                 /// this.
                 friction / Friction (qd) -> vector [derived, plain, drive];
+                /// The slope of each joint's friction, dτ_F/dq̇ \[N·m·s/rad or N·s/m\] (the
+                /// diagonal of ∂τ_F/∂q̇): F_v + F_c/ε inside the smoothing band, F_v outside
+                /// (`dynamics::friction::JointFriction::slope`); zero for a frictionless arm. A
+                /// model that overrides `friction` overrides this too.
+                friction_slope / FrictionSlope (qd) -> vector [derived, plain, drive];
                 /// The joints' armature I_a \[kg·m² or kg\]: the reflected inertia of each
                 /// motor's rotor, on M's diagonal (so in T, p, τ and `mcgt`, not in C, g or β);
                 /// zero for an arm without.

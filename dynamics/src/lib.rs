@@ -40,7 +40,7 @@ pub use chain::Chain;
 pub use dynamics_gen::description;
 pub use generated::Elbow3R;
 pub use mass_scaled::{InvalidMassScale, MassScaled};
-pub use model::{DynamicsModel, Mcgt};
+pub use model::{DynamicsModel, ForwardDynamicsDerivatives, InverseDynamicsDerivatives, Mcgt};
 pub use newton_euler::NewtonEuler;
 #[cfg(feature = "std")]
 pub use newton_euler::{DynamicNewtonEuler, NewtonEulerError};

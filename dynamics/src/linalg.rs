@@ -152,6 +152,11 @@ fn dot_prefix<const N: usize>(x: &[f64; N], y: &[f64; N], len: usize) -> f64 {
     x[..len].iter().zip(&y[..len]).map(|(x, y)| x * y).sum()
 }
 
+/// The matrix product a b.
+pub fn mat_mul<const N: usize>(a: &[[f64; N]; N], b: &[[f64; N]; N]) -> [[f64; N]; N] {
+    core::array::from_fn(|i| core::array::from_fn(|j| (0..N).map(|k| a[i][k] * b[k][j]).sum()))
+}
+
 /// Dot product xᵀy.
 pub fn dot<const N: usize>(x: &[f64; N], y: &[f64; N]) -> f64 {
     x.iter().zip(y).map(|(x, y)| x * y).sum()

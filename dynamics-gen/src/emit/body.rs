@@ -76,6 +76,13 @@ impl Body<'_> {
                 let (a, b) = (self.operand(a, Prec::Product), self.operand(b, Prec::Atom));
                 (quote!(#a / #b), Prec::Product)
             }
+            Node::SignSlope(a) => {
+                let a = self.expr(a).0;
+                (
+                    quote!(::dynamics::friction::smoothed_sign_slope(#a)),
+                    Prec::Atom,
+                )
+            }
             Node::Clamp(a) => {
                 let a = self.operand(a, Prec::Atom);
                 (quote!(#a.clamp(-1.0, 1.0)), Prec::Atom)

@@ -98,7 +98,7 @@ fn header(spec: &ModelSpec) -> String {
         let count = program.function.op_count(spec.symbols);
         let _ = writeln!(
             out,
-            "//   {:<19} {:>4} adds {:>4} muls {:>2} divs {:>2} sin_cos  {}",
+            "//   {:<28} {:>5} adds {:>5} muls {:>2} divs {:>2} sin_cos  {}",
             program.kind().name(),
             count.adds,
             count.muls,

@@ -5,6 +5,7 @@
 use std::rc::Rc;
 
 use super::{Coriolis, Form, Forms, Gravity, Kinetic, Mass, Momenta};
+use crate::differentiate::derivatives;
 use crate::function::{Function, FunctionKind, Outputs};
 use crate::ir::{Dag, Input, Node, Value};
 use crate::lower::Lowerer;
@@ -266,6 +267,113 @@ impl<'f, 'a> Builder<'f, 'a> {
         x
     }
 
+    /// τ = M q̈ + C q̇ + g of the rigid bodies in `form`'s sources (the armature's I_a q̈ is
+    /// added by `with_armature`).
+    fn inverse_dynamics(&mut self, form: Form) -> Vec<Value> {
+        if form.newton_euler {
+            return self.tracer.inverse_dynamics(true, form.newton_euler_form);
+        }
+        let g = self.gravity(form.gravity);
+        let c = self.coriolis(form.coriolis);
+        let m = self.mass(form.mass);
+        (0..self.forms.n)
+            .map(|i| {
+                let nle = self.nle_row(&c, &g, i);
+                self.row(&m, i, &mut |b: &mut Self, j| b.qdd(j), nle, false, false)
+            })
+            .collect()
+    }
+
+    /// ∂y/∂q and ∂y/∂q̇ (`[i][j]` = ∂yᵢ/∂xⱼ) of the values `y` by forward-mode
+    /// differentiation on the DAG.
+    fn jacobians(&mut self, y: &[Value]) -> (Vec<Vec<Value>>, Vec<Vec<Value>>) {
+        let n = self.forms.n;
+        let symbols = self.forms.symbols;
+        let columns = |input: fn(usize) -> Input, b: &mut Self| -> Vec<Vec<Value>> {
+            (0..n)
+                .map(|j| derivatives(b.dag(), symbols, y, input(j)))
+                .collect()
+        };
+        let (dq, dqd) = (columns(Input::Q, self), columns(Input::Qd, self));
+        let rows = |columns: Vec<Vec<Value>>| -> Vec<Vec<Value>> {
+            (0..n)
+                .map(|i| (0..n).map(|j| columns[j][i]).collect())
+                .collect()
+        };
+        (rows(dq), rows(dqd))
+    }
+
+    /// ∂q̈/∂q, ∂q̈/∂q̇ and M⁻¹: q̈ solved from M = L D Lᵀ; τ(q, q̇, q̈) of the same form
+    /// differentiated with q̈ an input, and the q̈ found put in its place (∂τ/∂q, ∂τ/∂q̇ at
+    /// q̈); friction's slope added, and the columns solved with the same factorization:
+    /// ∂q̈/∂x = −M⁻¹ ∂τ/∂x.
+    fn forward_dynamics_derivatives(&mut self, form: Form) -> Outputs {
+        let n = self.forms.n;
+        let nle = self.nle(form);
+        let friction = self.friction();
+        let rhs = (0..n)
+            .map(|i| {
+                let tau = self.tau(i);
+                let rhs = self.dag().sub(tau, friction[i]);
+                self.dag().sub(rhs, nle[i])
+            })
+            .collect();
+        let (l, inverse_d) = self.ldl(form.mass);
+        let qdd = self.ldl_solve(&l, &inverse_d, rhs);
+        let tau = self.inverse_dynamics(form);
+        let (dtau_dq, dtau_dqd) = self.jacobians(&tau);
+        let entries: Vec<Value> = dtau_dq.iter().chain(&dtau_dqd).flatten().copied().collect();
+        let at_qdd = self.dag().substitute(&entries, |input| match input {
+            Input::Qdd(k) => Some(qdd[k]),
+            _ => None,
+        });
+        let mut rows = at_qdd.chunks(n).map(<[Value]>::to_vec);
+        let dtau_dq: Vec<Vec<Value>> = rows.by_ref().take(n).collect();
+        let mut dtau_dqd: Vec<Vec<Value>> = rows.collect();
+        let slope = self.friction_slope();
+        for (i, slope) in slope.into_iter().enumerate() {
+            dtau_dqd[i][i] = self.dag().add(dtau_dqd[i][i], slope);
+        }
+        let solved = |b: &mut Self, d: &[Vec<Value>]| -> Vec<Vec<Value>> {
+            let columns: Vec<Vec<Value>> = (0..n)
+                .map(|j| {
+                    let column = (0..n).map(|i| d[i][j]).collect();
+                    b.ldl_solve(&l, &inverse_d, column)
+                })
+                .collect();
+            (0..n)
+                .map(|i| (0..n).map(|j| negate(columns[j][i])).collect())
+                .collect()
+        };
+        let dqdd_dq = solved(self, &dtau_dq);
+        let dqdd_dqd = solved(self, &dtau_dqd);
+        let minv = self.ldl_inverse(&l, &inverse_d);
+        Outputs::Struct(vec![
+            Outputs::Matrix(dqdd_dq),
+            Outputs::Matrix(dqdd_dqd),
+            Outputs::Matrix(minv),
+        ])
+    }
+
+    /// dτ_F/dq̇ per joint, F_v + F_c (1/ε) sat′(q̇ (1/ε)), as
+    /// `dynamics::friction::JointFriction::slope` computes it.
+    fn friction_slope(&mut self) -> Vec<Value> {
+        (0..self.forms.n)
+            .map(|i| {
+                let friction = self.forms.model.friction[i];
+                let inverse_width = 1.0 / friction.width;
+                let qd = self.qd(i);
+                let viscous = self.dag().constant(friction.viscous);
+                let scaled = self.dag().constant(inverse_width);
+                let scaled = self.dag().mul(qd, scaled);
+                let slope = self.dag().sign_slope(scaled);
+                let coulomb = self.dag().constant(friction.coulomb * inverse_width);
+                let coulomb = self.dag().mul(coulomb, slope);
+                self.dag().add(viscous, coulomb)
+            })
+            .collect()
+    }
+
     /// The joints' friction, F_v q̇ + F_c clamp(q̇ · (1/ε)) each, as `dynamics::friction`
     /// computes it.
     fn friction(&mut self) -> Vec<Value> {
@@ -424,23 +532,16 @@ impl<'f, 'a> Builder<'f, 'a> {
                     self.tracer.beta(&g, momenta == Momenta::Composite)
                 }
             }),
-            FunctionKind::InverseDynamics if form.newton_euler => {
-                Outputs::Vector(self.tracer.inverse_dynamics(true, form.newton_euler_form))
-            }
             FunctionKind::Nle => Outputs::Vector(self.nle(form)),
-            FunctionKind::InverseDynamics => {
-                let g = self.gravity(form.gravity);
-                let c = self.coriolis(form.coriolis);
-                let m = self.mass(form.mass);
-                Outputs::Vector(
-                    (0..n)
-                        .map(|i| {
-                            let nle = self.nle_row(&c, &g, i);
-                            self.row(&m, i, &mut |b: &mut Self, j| b.qdd(j), nle, false, false)
-                        })
-                        .collect(),
-                )
+            FunctionKind::InverseDynamics => Outputs::Vector(self.inverse_dynamics(form)),
+            FunctionKind::InverseDynamicsDerivatives => {
+                // The armature's I_a q̈ depends on neither q nor q̇.
+                let tau = self.inverse_dynamics(form);
+                let (dq, dqd) = self.jacobians(&tau);
+                Outputs::Struct(vec![Outputs::Matrix(dq), Outputs::Matrix(dqd)])
             }
+            FunctionKind::ForwardDynamicsDerivatives => self.forward_dynamics_derivatives(form),
+            FunctionKind::FrictionSlope => Outputs::Vector(self.friction_slope()),
             FunctionKind::Mcgt => {
                 let m = self.mass(form.mass);
                 let m_values = self.all_entries(&m);
@@ -469,4 +570,8 @@ impl<'f, 'a> Builder<'f, 'a> {
             lanes,
         }
     }
+}
+
+fn negate(v: Value) -> Value {
+    Value { neg: !v.neg, ..v }
 }

@@ -47,7 +47,20 @@ impl Forms<'_> {
         let mut out = Vec::new();
         match kind {
             // The drives' functions have one form: their parameters.
-            FunctionKind::Friction | FunctionKind::Armature => out.push(base),
+            FunctionKind::Friction | FunctionKind::FrictionSlope | FunctionKind::Armature => {
+                out.push(base)
+            }
+            // Differentiated on the DAG of each form of what they differentiate.
+            FunctionKind::InverseDynamicsDerivatives => out.extend(
+                self.candidates(FunctionKind::InverseDynamics)
+                    .into_iter()
+                    .map(|form| Form { kind, ..form }),
+            ),
+            FunctionKind::ForwardDynamicsDerivatives => out.extend(
+                self.candidates(FunctionKind::ForwardDynamics)
+                    .into_iter()
+                    .map(|form| Form { kind, ..form }),
+            ),
             FunctionKind::MassMatrix | FunctionKind::MassMatrixInverse => {
                 out.extend(mass.iter().map(|&mass| Form { mass, ..base }))
             }

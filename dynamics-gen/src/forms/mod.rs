@@ -109,8 +109,14 @@ impl Form {
         };
         match self.kind {
             FunctionKind::MassMatrix | FunctionKind::MassMatrixInverse => mass,
-            FunctionKind::ForwardDynamics if self.newton_euler => mass,
-            FunctionKind::ForwardDynamics => mass && coriolis && gravity,
+            FunctionKind::ForwardDynamics | FunctionKind::ForwardDynamicsDerivatives
+                if self.newton_euler =>
+            {
+                mass
+            }
+            FunctionKind::ForwardDynamics | FunctionKind::ForwardDynamicsDerivatives => {
+                mass && coriolis && gravity
+            }
             FunctionKind::CoriolisMatrix => coriolis,
             FunctionKind::Gravity => gravity,
             FunctionKind::KineticEnergy => kinetic,
@@ -125,11 +131,19 @@ impl Form {
                 Momenta::FromMatrix => coriolis && gravity,
                 Momenta::Recursive | Momenta::Composite => gravity,
             },
-            FunctionKind::Nle | FunctionKind::InverseDynamics if self.newton_euler => true,
+            FunctionKind::Nle
+            | FunctionKind::InverseDynamics
+            | FunctionKind::InverseDynamicsDerivatives
+                if self.newton_euler =>
+            {
+                true
+            }
             FunctionKind::Nle => coriolis && gravity,
-            FunctionKind::InverseDynamics => mass && coriolis && gravity,
+            FunctionKind::InverseDynamics | FunctionKind::InverseDynamicsDerivatives => {
+                mass && coriolis && gravity
+            }
             FunctionKind::Mcgt => mass && coriolis && gravity && kinetic,
-            FunctionKind::Friction | FunctionKind::Armature => true,
+            FunctionKind::Friction | FunctionKind::FrictionSlope | FunctionKind::Armature => true,
         }
     }
 }
@@ -151,6 +165,17 @@ impl fmt::Display for Form {
         };
         match self.kind {
             FunctionKind::Friction => f.write_str("the joints' friction"),
+            FunctionKind::FrictionSlope => f.write_str("the slope of the joints' friction"),
+            FunctionKind::InverseDynamicsDerivatives | FunctionKind::ForwardDynamicsDerivatives => {
+                let of = Form {
+                    kind: match self.kind {
+                        FunctionKind::InverseDynamicsDerivatives => FunctionKind::InverseDynamics,
+                        _ => FunctionKind::ForwardDynamics,
+                    },
+                    ..*self
+                };
+                write!(f, "differentiated forward on the DAG of: {of}")
+            }
             FunctionKind::Armature => f.write_str("the joints' armature"),
             FunctionKind::MassMatrix => f.write_str(mass(self.mass)),
             FunctionKind::MassMatrixInverse => {

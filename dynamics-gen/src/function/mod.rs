@@ -64,8 +64,8 @@ impl Outputs {
 /// Operation counts of one function.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct OpCount {
-    /// Additions and subtractions (and two for a clamp of the friction model: a min and a
-    /// max).
+    /// Additions and subtractions (and two for a clamp of the friction model, a min and a
+    /// max, or for its slope, a comparison and a choice).
     pub adds: usize,
     /// Multiplications.
     pub muls: usize,
@@ -147,7 +147,7 @@ impl Function {
                 Node::Add(..) | Node::Sub(..) => count.adds += 1,
                 Node::Mul(..) => count.muls += 1,
                 Node::Div(..) => count.divs += 1,
-                Node::Clamp(..) => count.adds += 2,
+                Node::Clamp(..) | Node::SignSlope(..) => count.adds += 2,
                 Node::Trig { angle, .. } => angles.push(angle),
                 Node::Const(_) | Node::Input(_) => {}
             }

@@ -35,6 +35,21 @@ fn generic<const N: usize>(
         FunctionKind::InverseDynamics => model.inverse_dynamics(q, qd, qdd).to_vec(),
         FunctionKind::MassMatrixInverse => model.mass_matrix_inverse(q).as_flattened().to_vec(),
         FunctionKind::ForwardDynamics => model.forward_dynamics(q, qd, tau).to_vec(),
+        FunctionKind::InverseDynamicsDerivatives => {
+            let d = model.inverse_dynamics_derivatives(q, qd, qdd);
+            [d.dtau_dq, d.dtau_dqd]
+                .as_flattened()
+                .as_flattened()
+                .to_vec()
+        }
+        FunctionKind::ForwardDynamicsDerivatives => {
+            let d = model.forward_dynamics_derivatives(q, qd, tau);
+            [d.dqdd_dq, d.dqdd_dqd, d.minv]
+                .as_flattened()
+                .as_flattened()
+                .to_vec()
+        }
+        FunctionKind::FrictionSlope => model.friction_slope(qd).to_vec(),
         FunctionKind::Friction => model.friction(qd).to_vec(),
         FunctionKind::Armature => model.armature().to_vec(),
         FunctionKind::Mcgt => {
@@ -62,7 +77,10 @@ fn every_form_agrees<const N: usize>(robot: &RobotDescription, seed: u64, count:
         .expect("derivable");
     let forms = Forms::new(&p.simplifier.symbols, &p.closed, &p.model);
     for &kind in FunctionKind::ALL {
-        let drive = matches!(kind, FunctionKind::Friction | FunctionKind::Armature);
+        let drive = matches!(
+            kind,
+            FunctionKind::Friction | FunctionKind::FrictionSlope | FunctionKind::Armature
+        );
         assert!(
             drive || forms.candidates(kind).len() >= 2,
             "{kind}: a closed and a recursive form"
@@ -104,6 +122,12 @@ fn every_form_of_pipeline_agrees<const N: usize>(
                         * norm(reference.mass_matrix_inverse(&q).as_flattened())
                 }
                 FunctionKind::ForwardDynamics => condition(&reference, &q) * (norm(&qdd) + 1.0),
+                // ∂τ/∂q has M's derivatives times q̈ and C's times q̇; −M⁻¹ of that, and M⁻¹.
+                FunctionKind::InverseDynamicsDerivatives => scale * (norm(&qdd) + 1.0),
+                FunctionKind::ForwardDynamicsDerivatives => {
+                    let minv = norm(reference.mass_matrix_inverse(&q).as_flattened());
+                    condition(&reference, &q) * minv * (scale * (norm(&qdd) + 1.0) + 1.0)
+                }
                 _ => scale,
             };
             let expected = generic(&reference, kind, &q, &qd, &qdd, &tau);

@@ -34,6 +34,9 @@ fn generated_functions_do_not_allocate() {
             black_box(arm.mcgt(q, qd));
             black_box(arm.mass_matrix_inverse(q));
             black_box(arm.forward_dynamics(q, qd, qd));
+            black_box(arm.inverse_dynamics_derivatives(q, qd, qd));
+            black_box(arm.forward_dynamics_derivatives(q, qd, qd));
+            black_box(arm.friction_slope(qd));
         }
     });
     assert_eq!(count, 0);

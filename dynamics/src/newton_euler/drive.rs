@@ -39,3 +39,10 @@ pub(super) fn friction(joints: &[ChainJoint], qd: &[f64], out: &mut [f64]) {
         *out = joint.friction.torque(qd);
     }
 }
+
+/// dτ_F/dq̇ of every joint at `qd` (`dynamics::friction::JointFriction::slope`).
+pub(super) fn friction_slope(joints: &[ChainJoint], qd: &[f64], out: &mut [f64]) {
+    for ((joint, &qd), out) in joints.iter().zip(qd).zip(out) {
+        *out = joint.friction.slope(qd);
+    }
+}

@@ -6,6 +6,7 @@ use dynamics_gen::description::RobotDescription;
 use faer::{Col, Mat};
 
 use super::aba::{self, ArticulatedStep};
+use super::derivatives::{self, LinkMotion};
 use super::kinematics::{LinkPose, link_poses, link_velocities};
 use super::spatial::{Force, Motion, Vec3};
 use super::{NewtonEulerError, coriolis, crba, drive, energy, modified, momentum, rnea};
@@ -149,6 +150,33 @@ impl DynamicNewtonEuler {
         Ok(self.column(|qdd| {
             aba::forward_dynamics(&poses, &armature, qd, &tau, self.gravity, &mut steps, qdd)
         }))
+    }
+
+    /// ∂τ/∂q and ∂τ/∂q̇ (n × n each, `[(i, j)]` = ∂τ_i/∂x_j) differentiated through the
+    /// Newton–Euler recursion, O(n²).
+    pub fn inverse_dynamics_derivatives(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+    ) -> Result<(Mat<f64>, Mat<f64>), NewtonEulerError> {
+        self.check("qd", qd)?;
+        self.check("qdd", qdd)?;
+        let poses = self.poses(q)?;
+        let n = self.dof();
+        let mut links = vec![LinkMotion::default(); n];
+        let (mut dq, mut dqd) = (vec![0.0; n * n], vec![0.0; n * n]);
+        derivatives::inverse_dynamics_derivatives(
+            &poses,
+            qd,
+            qdd,
+            self.gravity,
+            &mut links,
+            &mut dq,
+            &mut dqd,
+        );
+        let matrix = |rows: &[f64]| Mat::from_fn(n, n, |i, j| rows[i * n + j]);
+        Ok((matrix(&dq), matrix(&dqd)))
     }
 
     /// Joint friction τ_F(q̇) (`dynamics::friction`).

@@ -2,11 +2,12 @@
 //! time. Every call works on stack arrays and never allocates.
 
 use super::aba::{self, ArticulatedStep};
+use super::derivatives::{self, LinkMotion};
 use super::kinematics::{LinkPose, link_poses, link_velocities};
 use super::spatial::{Force, Motion};
 use super::{coriolis, crba, drive, energy, modified, momentum, rnea};
 use crate::chain::Chain;
-use crate::model::{DynamicsModel, Mcgt};
+use crate::model::{DynamicsModel, InverseDynamicsDerivatives, Mcgt};
 
 /// The dynamics of an N-joint chain computed numerically by recursions over its links:
 /// recursive Newton–Euler for τ, C q̇ + g and g, the composite-rigid-body algorithm for M,
@@ -205,6 +206,36 @@ impl<const N: usize> DynamicsModel<N> for NewtonEuler<N> {
             &mut qdd,
         );
         qdd
+    }
+
+    /// ∂τ/∂q and ∂τ/∂q̇ differentiated through the Newton–Euler recursion, O(n²).
+    fn inverse_dynamics_derivatives(
+        &self,
+        q: &[f64; N],
+        qd: &[f64; N],
+        qdd: &[f64; N],
+    ) -> InverseDynamicsDerivatives<N> {
+        let mut links = [LinkMotion::default(); N];
+        let mut out = InverseDynamicsDerivatives {
+            dtau_dq: [[0.0; N]; N],
+            dtau_dqd: [[0.0; N]; N],
+        };
+        derivatives::inverse_dynamics_derivatives(
+            &self.poses(q),
+            qd,
+            qdd,
+            self.chain.gravity,
+            &mut links,
+            out.dtau_dq.as_flattened_mut(),
+            out.dtau_dqd.as_flattened_mut(),
+        );
+        out
+    }
+
+    fn friction_slope(&self, qd: &[f64; N]) -> [f64; N] {
+        let mut slope = [0.0; N];
+        drive::friction_slope(&self.chain.joints, qd, &mut slope);
+        slope
     }
 
     fn friction(&self, qd: &[f64; N]) -> [f64; N] {

@@ -12,6 +12,8 @@
 //! | p = M q̇, β = g − Cᵀ q̇ | composite momenta (`momentum`) | O(n) |
 //! | q̈ of M q̈ = τ − τ_F − C q̇ − g | articulated bodies, Featherstone 1983 (`aba`) | O(n) |
 //! | M⁻¹ | articulated bodies on unit torques (`aba`) | O(n²) |
+//! | ∂τ/∂q, ∂τ/∂q̇ | Newton–Euler differentiated, Carpentier & Mansard 2018 (`derivatives`) | O(n²) |
+//! | ∂q̈/∂q, ∂q̈/∂q̇ | −M⁻¹ times those at q̈ (`dynamics::derived`) | O(n³) |
 //!
 //! Every recursion works in spatial vectors (`spatial`) of the base frame at the base
 //! origin: `kinematics` expresses each joint axis s_i and each link inertia I_i there once
@@ -28,6 +30,7 @@
 mod aba;
 mod coriolis;
 mod crba;
+mod derivatives;
 mod drive;
 #[cfg(feature = "std")]
 mod dynamic;

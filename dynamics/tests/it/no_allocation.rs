@@ -33,6 +33,10 @@ fn newton_euler_calls_do_not_allocate() {
         black_box(arm.forward_dynamics(&q, &qd, &qdd));
         black_box(scaled.mcgt(&q, &qd));
         black_box(scaled.beta(&q, &qd));
+        black_box(arm.inverse_dynamics_derivatives(&q, &qd, &qdd));
+        black_box(arm.forward_dynamics_derivatives(&q, &qd, &qdd));
+        black_box(scaled.inverse_dynamics_derivatives(&q, &qd, &qdd));
+        black_box(scaled.forward_dynamics_derivatives(&q, &qd, &qdd));
         black_box(scaled.mass_matrix_inverse(&q));
         black_box(scaled.forward_dynamics(&q, &qd, &qdd));
     });

@@ -416,7 +416,58 @@ pub fn compare_models<const N: usize>(
             condition * minv_scale,
             tol,
         );
+        let slope = reference.friction_slope(qd);
+        assert_close(
+            "friction slope",
+            &model.friction_slope(qd),
+            &slope,
+            f_scale,
+            tol,
+        );
+        // ∂τ/∂q carries M's derivatives times q̈ and C's times q̇.
+        let d_scale = (g_scale + c_scale) * (norm(&qdd) + 1.0);
+        let d = reference.inverse_dynamics_derivatives(q, qd, &qdd);
+        let got = model.inverse_dynamics_derivatives(q, qd, &qdd);
+        assert_close(
+            "∂τ/∂q",
+            got.dtau_dq.as_flattened(),
+            d.dtau_dq.as_flattened(),
+            d_scale,
+            tol,
+        );
+        assert_close(
+            "∂τ/∂q̇",
+            got.dtau_dqd.as_flattened(),
+            d.dtau_dqd.as_flattened(),
+            d_scale,
+            tol,
+        );
         let drive: [f64; N] = std::array::from_fn(|i| tau[i] + friction[i]);
+        // −M⁻¹ times those (and friction's slope).
+        let fd_scale = condition * minv_scale * (d_scale + norm(&slope));
+        let d = reference.forward_dynamics_derivatives(q, qd, &drive);
+        let got = model.forward_dynamics_derivatives(q, qd, &drive);
+        assert_close(
+            "∂q̈/∂q",
+            got.dqdd_dq.as_flattened(),
+            d.dqdd_dq.as_flattened(),
+            fd_scale,
+            tol,
+        );
+        assert_close(
+            "∂q̈/∂q̇",
+            got.dqdd_dqd.as_flattened(),
+            d.dqdd_dqd.as_flattened(),
+            fd_scale,
+            tol,
+        );
+        assert_close(
+            "∂q̈/∂τ",
+            got.minv.as_flattened(),
+            d.minv.as_flattened(),
+            condition * minv_scale,
+            tol,
+        );
         assert_close(
             "q̈",
             &model.forward_dynamics(q, qd, &drive),
