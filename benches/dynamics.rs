@@ -3,8 +3,9 @@
 //! tensors) and `panda7_urdf` (the same arm from its URDF, in the file's frames), ids
 //! `QUANTITY/MODEL` so that the generated model and `NewtonEuler<N>` sit side by side in one
 //! report. Quantities: M, C, g, T, C q̇ + g (`nle`), τ (`tau`), β, the fused M, C, g, T of one
-//! state (`mcgt`, the work of one detector cycle), M⁻¹ (`minv`) and the forward dynamics q̈
-//! (`fd`).
+//! state (`mcgt`, the work of one detector cycle), M⁻¹ (`minv`), the forward dynamics q̈
+//! (`fd`), and the derivatives of the inverse (`did`: ∂τ/∂q, ∂τ/∂q̇) and forward dynamics
+//! (`dfd`: ∂q̈/∂q, ∂q̈/∂q̇, M⁻¹).
 
 use std::hint::black_box;
 
@@ -55,10 +56,12 @@ enum Quantity {
     Mcgt,
     Minv,
     Fd,
+    Did,
+    Dfd,
 }
 
 impl Quantity {
-    const ALL: [Quantity; 10] = [
+    const ALL: [Quantity; 12] = [
         Quantity::M,
         Quantity::C,
         Quantity::G,
@@ -69,6 +72,8 @@ impl Quantity {
         Quantity::Mcgt,
         Quantity::Minv,
         Quantity::Fd,
+        Quantity::Did,
+        Quantity::Dfd,
     ];
 
     /// The first part of its benchmark ids.
@@ -84,6 +89,8 @@ impl Quantity {
             Quantity::Mcgt => "mcgt",
             Quantity::Minv => "minv",
             Quantity::Fd => "fd",
+            Quantity::Did => "did",
+            Quantity::Dfd => "dfd",
         }
     }
 }
@@ -151,6 +158,18 @@ fn bench_quantity<const N: usize>(
             b.iter(|| {
                 let (q, qd, tau) = state();
                 keep(&model.forward_dynamics(q, qd, tau));
+            })
+        }),
+        Quantity::Did => group.bench_function(id, |b| {
+            b.iter(|| {
+                let (q, qd, qdd) = state();
+                keep(&model.inverse_dynamics_derivatives(q, qd, qdd));
+            })
+        }),
+        Quantity::Dfd => group.bench_function(id, |b| {
+            b.iter(|| {
+                let (q, qd, tau) = state();
+                keep(&model.forward_dynamics_derivatives(q, qd, tau));
             })
         }),
     };

@@ -102,6 +102,10 @@ pub fn inverse_dynamics_derivatives<const N: usize, M: DynamicsModel<N> + ?Sized
     }
 }
 
+/// ε^⅓ = 2^(−52/3), the relative step of [`central_differences`] (a constant: `core` has no
+/// cube root).
+const CUBE_ROOT_OF_EPSILON: f64 = 6.055_454_452_393_339_5e-6;
+
 /// `[i][j]` = ∂fᵢ/∂xⱼ at `x` by central differences (steps as
 /// [`inverse_dynamics_derivatives`]).
 fn central_differences<const N: usize>(
@@ -110,7 +114,7 @@ fn central_differences<const N: usize>(
 ) -> [[f64; N]; N] {
     let mut d = [[0.0; N]; N];
     for j in 0..N {
-        let h = f64::EPSILON.cbrt() * x[j].abs().max(1.0);
+        let h = CUBE_ROOT_OF_EPSILON * x[j].abs().max(1.0);
         let (mut plus, mut minus) = (*x, *x);
         plus[j] += h;
         minus[j] -= h;
@@ -168,4 +172,14 @@ pub fn friction_slope<const N: usize, M: DynamicsModel<N> + ?Sized>(
 /// No armature.
 pub fn armature<const N: usize, M: DynamicsModel<N> + ?Sized>(_model: &M) -> [f64; N] {
     [0.0; N]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_step_is_the_cube_root_of_epsilon() {
+        assert_eq!(CUBE_ROOT_OF_EPSILON, f64::EPSILON.cbrt());
+    }
 }

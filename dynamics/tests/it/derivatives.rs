@@ -192,3 +192,70 @@ fn the_table1_arm_has_its_hand_derived_derivatives() {
         }
     }
 }
+
+/// A model with only the required methods of `NewtonEuler<3>`: every other one is the trait's
+/// default (`dynamics::derived`).
+struct RequiredOnly(NewtonEuler<3>);
+
+impl DynamicsModel<3> for RequiredOnly {
+    fn mass_matrix(&self, q: &[f64; 3]) -> [[f64; 3]; 3] {
+        self.0.mass_matrix(q)
+    }
+    fn coriolis_matrix(&self, q: &[f64; 3], qd: &[f64; 3]) -> [[f64; 3]; 3] {
+        self.0.coriolis_matrix(q, qd)
+    }
+    fn gravity(&self, q: &[f64; 3]) -> [f64; 3] {
+        self.0.gravity(q)
+    }
+    fn kinetic_energy(&self, q: &[f64; 3], qd: &[f64; 3]) -> f64 {
+        self.0.kinetic_energy(q, qd)
+    }
+    fn potential_energy(&self, q: &[f64; 3]) -> f64 {
+        self.0.potential_energy(q)
+    }
+}
+
+#[test]
+fn the_default_derivatives_are_the_exact_ones_to_the_accuracy_of_their_differences() {
+    // The default steps by h = ε^⅓ max(1, |x|): truncation h² f‴/6 and rounding ε f/h, each
+    // about 4·10⁻¹¹ of the torque's scale; allowed ten times their sum.
+    let h = f64::EPSILON.cbrt();
+    let allowed = 10.0 * (h * h + f64::EPSILON / h);
+    let exact =
+        NewtonEuler::<3>::new(&robots::builtin("elbow3r").expect("built in")).expect("3 joints");
+    let defaults = RequiredOnly(exact.clone());
+    let mut rng = rng(3);
+    for _ in 0..20 {
+        let q: [f64; 3] = random_vector(&mut rng, 3.0);
+        let qd: [f64; 3] = random_vector(&mut rng, 2.0);
+        let qdd: [f64; 3] = random_vector(&mut rng, 5.0);
+        let m = exact.mass_matrix(&q);
+        let scale = norm(m.as_flattened()) * (norm(&qdd) + norm(&qd) * norm(&qd) + 1.0)
+            + norm(&exact.gravity(&q));
+        let (got, expected) = (
+            defaults.inverse_dynamics_derivatives(&q, &qd, &qdd),
+            exact.inverse_dynamics_derivatives(&q, &qd, &qdd),
+        );
+        assert_matrix_close(
+            "default ∂τ/∂q",
+            &got.dtau_dq,
+            &expected.dtau_dq,
+            allowed * scale,
+        );
+        assert_matrix_close(
+            "default ∂τ/∂q̇",
+            &got.dtau_dqd,
+            &expected.dtau_dqd,
+            allowed * scale,
+        );
+        let tau = exact.inverse_dynamics(&q, &qd, &qdd);
+        let minv = norm(exact.mass_matrix_inverse(&q).as_flattened());
+        let (got, expected) = (
+            defaults.forward_dynamics_derivatives(&q, &qd, &tau),
+            exact.forward_dynamics_derivatives(&q, &qd, &tau),
+        );
+        let bound = allowed * minv * scale;
+        assert_matrix_close("default ∂q̈/∂q", &got.dqdd_dq, &expected.dqdd_dq, bound);
+        assert_matrix_close("default ∂q̈/∂q̇", &got.dqdd_dqd, &expected.dqdd_dqd, bound);
+    }
+}
