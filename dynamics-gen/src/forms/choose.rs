@@ -55,7 +55,12 @@ impl Forms<'_> {
                 let masses: Vec<Form> = self.candidates(FunctionKind::MassMatrix);
                 best(FunctionKind::Nle)
                     .into_iter()
-                    .flat_map(|nle| masses.iter().map(move |m| Form { mass: m.mass, ..nle }))
+                    .flat_map(|nle| {
+                        masses.iter().map(move |m| Form {
+                            mass: m.mass,
+                            ..nle
+                        })
+                    })
                     .collect()
             }
             FunctionKind::InverseDynamicsDerivatives => best(FunctionKind::InverseDynamics),

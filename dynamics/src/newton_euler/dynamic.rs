@@ -41,6 +41,28 @@ pub struct Evaluation {
     pub beta: Col<f64>,
 }
 
+/// ∂τ/∂q and ∂τ/∂q̇ of one state, from [`DynamicNewtonEuler::inverse_dynamics_derivatives`]:
+/// `[(i, j)]` = ∂τ_i/∂x_j.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InverseDerivatives {
+    /// ∂τ/∂q.
+    pub dtau_dq: Mat<f64>,
+    /// ∂τ/∂q̇.
+    pub dtau_dqd: Mat<f64>,
+}
+
+/// ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M⁻¹ of one state, from
+/// [`DynamicNewtonEuler::forward_dynamics_derivatives`]: `[(i, j)]` = ∂q̈_i/∂x_j.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ForwardDerivatives {
+    /// ∂q̈/∂q.
+    pub dqdd_dq: Mat<f64>,
+    /// ∂q̈/∂q̇, friction's slope included.
+    pub dqdd_dqd: Mat<f64>,
+    /// ∂q̈/∂τ = M⁻¹.
+    pub minv: Mat<f64>,
+}
+
 /// The kinematics of one state: link poses and velocities.
 struct State {
     poses: Vec<LinkPose>,
@@ -152,14 +174,14 @@ impl DynamicNewtonEuler {
         }))
     }
 
-    /// ∂τ/∂q and ∂τ/∂q̇ (n × n each, `[(i, j)]` = ∂τ_i/∂x_j) differentiated through the
-    /// Newton–Euler recursion, O(n²).
+    /// ∂τ/∂q and ∂τ/∂q̇ (n × n each) differentiated through the Newton–Euler recursion,
+    /// O(n²).
     pub fn inverse_dynamics_derivatives(
         &self,
         q: &[f64],
         qd: &[f64],
         qdd: &[f64],
-    ) -> Result<(Mat<f64>, Mat<f64>), NewtonEulerError> {
+    ) -> Result<InverseDerivatives, NewtonEulerError> {
         self.check("qd", qd)?;
         self.check("qdd", qdd)?;
         let poses = self.poses(q)?;
@@ -176,7 +198,35 @@ impl DynamicNewtonEuler {
             &mut dqd,
         );
         let matrix = |rows: &[f64]| Mat::from_fn(n, n, |i, j| rows[i * n + j]);
-        Ok((matrix(&dq), matrix(&dqd)))
+        Ok(InverseDerivatives {
+            dtau_dq: matrix(&dq),
+            dtau_dqd: matrix(&dqd),
+        })
+    }
+
+    /// ∂q̈/∂q, ∂q̈/∂q̇ and M⁻¹ of the forward dynamics at the drive torques `tau`: at
+    /// q̈ = [`Self::forward_dynamics`], ∂q̈/∂q = −M⁻¹ ∂τ/∂q and
+    /// ∂q̈/∂q̇ = −M⁻¹ (∂τ/∂q̇ + diag(dτ_F/dq̇)).
+    pub fn forward_dynamics_derivatives(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        tau: &[f64],
+    ) -> Result<ForwardDerivatives, NewtonEulerError> {
+        let qdd = self.forward_dynamics(q, qd, tau)?;
+        let qdd: Vec<f64> = qdd.iter().copied().collect();
+        let d = self.inverse_dynamics_derivatives(q, qd, &qdd)?;
+        let minv = self.mass_matrix_inverse(q)?;
+        let mut slope = vec![0.0; self.dof()];
+        drive::friction_slope(&self.chain, qd, &mut slope);
+        let dtau_dqd = Mat::from_fn(self.dof(), self.dof(), |i, j| {
+            d.dtau_dqd[(i, j)] + if i == j { slope[i] } else { 0.0 }
+        });
+        Ok(ForwardDerivatives {
+            dqdd_dq: -(&minv * &d.dtau_dq),
+            dqdd_dqd: -(&minv * &dtau_dqd),
+            minv,
+        })
     }
 
     /// Joint friction τ_F(q̇) (`dynamics::friction`).

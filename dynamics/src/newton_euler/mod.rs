@@ -43,7 +43,7 @@ mod rnea;
 mod spatial;
 
 #[cfg(feature = "std")]
-pub use dynamic::{DynamicNewtonEuler, Evaluation};
+pub use dynamic::{DynamicNewtonEuler, Evaluation, ForwardDerivatives, InverseDerivatives};
 pub use fixed::NewtonEuler;
 
 /// Why a Newton–Euler model could not be built or evaluated.

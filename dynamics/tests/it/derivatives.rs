@@ -115,13 +115,27 @@ fn derivatives_of<const N: usize, M: DynamicsModel<N>>(name: &str, generated: &M
         );
         // The run-time path runs the same recursion.
         let d = generic.inverse_dynamics_derivatives(&q, &qd, &qdd);
-        let (dq, dqd) = dynamic
+        let at_run_time = dynamic
             .inverse_dynamics_derivatives(&q, &qd, &qdd)
             .expect("N values");
+        let tau = generic.inverse_dynamics(&q, &qd, &qdd);
+        let f = generic.forward_dynamics_derivatives(&q, &qd, &tau);
+        let f_at_run_time = dynamic
+            .forward_dynamics_derivatives(&q, &qd, &tau)
+            .expect("N values");
+        let minv = norm(f.minv.as_flattened());
+        let slope = generic.friction_slope(&qd);
         for i in 0..N {
             for j in 0..N {
-                assert_eq!(dq[(i, j)], d.dtau_dq[i][j]);
-                assert_eq!(dqd[(i, j)], d.dtau_dqd[i][j]);
+                assert_eq!(at_run_time.dtau_dq[(i, j)], d.dtau_dq[i][j]);
+                assert_eq!(at_run_time.dtau_dqd[(i, j)], d.dtau_dqd[i][j]);
+                assert_eq!(f_at_run_time.minv[(i, j)], f.minv[i][j]);
+                // faer sums the products in its own order: equal to rounding.
+                let bound = 1e-12 * minv * norm(d.dtau_dq.as_flattened());
+                assert!((f_at_run_time.dqdd_dq[(i, j)] - f.dqdd_dq[i][j]).abs() <= bound);
+                let with_slope = norm(d.dtau_dqd.as_flattened()) + norm(&slope);
+                let bound = 1e-12 * minv * with_slope;
+                assert!((f_at_run_time.dqdd_dqd[(i, j)] - f.dqdd_dqd[i][j]).abs() <= bound);
             }
         }
     }
