@@ -145,5 +145,36 @@ fn a_mass_scaling_leaves_friction_and_armature_alone() {
             heavier.kinetic_energy(&q, &qd),
             max_relative = 1e-13
         );
+        // The functions not linear in the masses: from the scaled M, C, g on one side, the
+        // articulated bodies of the heavier arm on the other (the lab's plant is the latter).
+        let (a, b) = (
+            scaled.forward_dynamics(&q, &qd, &tau_b),
+            heavier.forward_dynamics(&q, &qd, &tau_b),
+        );
+        let (minv_a, minv_b) = (
+            scaled.mass_matrix_inverse(&q),
+            heavier.mass_matrix_inverse(&q),
+        );
+        let (d_a, d_b) = (
+            scaled.forward_dynamics_derivatives(&q, &qd, &tau_b),
+            heavier.forward_dynamics_derivatives(&q, &qd, &tau_b),
+        );
+        // Two solves with M agree to cond(M) times their inputs' rounding (10³ ulps allowed
+        // for the sums), cond(M) ≤ ‖M‖_F ‖M⁻¹‖_F; the scaled ∂τ is exact too (`inertial`:
+        // the arm's times the scale, the rotors' part zero).
+        let frobenius =
+            |m: &[[f64; 4]; 4]| m.as_flattened().iter().map(|x| x * x).sum::<f64>().sqrt();
+        let minv_norm = frobenius(&minv_b);
+        let rounding = 1e3 * f64::EPSILON * frobenius(&m_b) * minv_norm;
+        for i in 0..4 {
+            assert_relative_eq!(a[i], b[i], epsilon = rounding * (1.0 + b[i].abs()));
+            for j in 0..4 {
+                assert_relative_eq!(minv_a[i][j], minv_b[i][j], epsilon = rounding * minv_norm);
+                let (x, y) = (d_a.dqdd_dq[i][j], d_b.dqdd_dq[i][j]);
+                assert_relative_eq!(x, y, epsilon = rounding * (1.0 + frobenius(&d_b.dqdd_dq)));
+                let (x, y) = (d_a.dqdd_dqd[i][j], d_b.dqdd_dqd[i][j]);
+                assert_relative_eq!(x, y, epsilon = rounding * (1.0 + frobenius(&d_b.dqdd_dqd)));
+            }
+        }
     }
 }
