@@ -4,7 +4,7 @@
 
 use std::rc::Rc;
 
-use super::{Coriolis, Form, Forms, Gravity, Kinetic, Mass, Momenta};
+use super::{Coriolis, Form, Forms, Gravity, Kinetic, Mass, Momenta, VelocityDerivative};
 use crate::differentiate::derivatives;
 use crate::function::{Function, FunctionKind, Outputs};
 use crate::ir::{Dag, Input, Node, Value};
@@ -284,23 +284,32 @@ impl<'f, 'a> Builder<'f, 'a> {
             .collect()
     }
 
-    /// ∂y/∂q and ∂y/∂q̇ (`[i][j]` = ∂yᵢ/∂xⱼ) of the values `y` by forward-mode
+    /// ∂y/∂x (`[i][j]` = ∂yᵢ/∂xⱼ, xⱼ = `input(j)`) of the values `y` by forward-mode
     /// differentiation on the DAG.
-    fn jacobians(&mut self, y: &[Value]) -> (Vec<Vec<Value>>, Vec<Vec<Value>>) {
+    fn jacobian(&mut self, y: &[Value], input: fn(usize) -> Input) -> Vec<Vec<Value>> {
         let n = self.forms.n;
         let symbols = self.forms.symbols;
-        let columns = |input: fn(usize) -> Input, b: &mut Self| -> Vec<Vec<Value>> {
-            (0..n)
-                .map(|j| derivatives(b.dag(), symbols, y, input(j)))
-                .collect()
-        };
-        let (dq, dqd) = (columns(Input::Q, self), columns(Input::Qd, self));
-        let rows = |columns: Vec<Vec<Value>>| -> Vec<Vec<Value>> {
-            (0..n)
-                .map(|i| (0..n).map(|j| columns[j][i]).collect())
-                .collect()
-        };
-        (rows(dq), rows(dqd))
+        let columns: Vec<Vec<Value>> = (0..n)
+            .map(|j| derivatives(self.dag(), symbols, y, input(j)))
+            .collect();
+        (0..n)
+            .map(|i| (0..n).map(|j| columns[j][i]).collect())
+            .collect()
+    }
+
+    /// ∂τ/∂q̇ of the values `tau` of τ(q, q̇, ·) in `form`'s way: forward mode, or 2C.
+    fn velocity_jacobian(&mut self, form: Form, tau: &[Value]) -> Vec<Vec<Value>> {
+        match form.velocity_derivative {
+            VelocityDerivative::Forward => self.jacobian(tau, Input::Qd),
+            VelocityDerivative::Coriolis => {
+                let c = self.coriolis(form.coriolis);
+                let two = self.dag().constant(2.0);
+                self.all_entries(&c)
+                    .into_iter()
+                    .map(|row| row.into_iter().map(|x| self.dag().mul(two, x)).collect())
+                    .collect()
+            }
+        }
     }
 
     /// ∂q̈/∂q, ∂q̈/∂q̇ and M⁻¹: q̈ solved from M = L D Lᵀ; τ(q, q̇, q̈) of the same form
@@ -321,7 +330,9 @@ impl<'f, 'a> Builder<'f, 'a> {
         let (l, inverse_d) = self.ldl(form.mass);
         let qdd = self.ldl_solve(&l, &inverse_d, rhs);
         let tau = self.inverse_dynamics(form);
-        let (dtau_dq, dtau_dqd) = self.jacobians(&tau);
+        let dtau_dq = self.jacobian(&tau, Input::Q);
+        // ∂τ/∂q̇ does not depend on q̈ (τ is M(q) q̈ plus terms in q and q̇), in either way.
+        let dtau_dqd = self.velocity_jacobian(form, &tau);
         let entries: Vec<Value> = dtau_dq.iter().chain(&dtau_dqd).flatten().copied().collect();
         let at_qdd = self.dag().substitute(&entries, |input| match input {
             Input::Qdd(k) => Some(qdd[k]),
@@ -537,7 +548,8 @@ impl<'f, 'a> Builder<'f, 'a> {
             FunctionKind::InverseDynamicsDerivatives => {
                 // The armature's I_a q̈ depends on neither q nor q̇.
                 let tau = self.inverse_dynamics(form);
-                let (dq, dqd) = self.jacobians(&tau);
+                let dq = self.jacobian(&tau, Input::Q);
+                let dqd = self.velocity_jacobian(form, &tau);
                 Outputs::Struct(vec![Outputs::Matrix(dq), Outputs::Matrix(dqd)])
             }
             FunctionKind::ForwardDynamicsDerivatives => self.forward_dynamics_derivatives(form),

@@ -1,10 +1,37 @@
 //! The candidate forms of each function: every combination of the sources of what it returns.
 
-use super::{Coriolis, Form, Forms, Gravity, Kinetic, Mass, Momenta};
+use super::{Coriolis, Form, Forms, Gravity, Kinetic, Mass, Momenta, VelocityDerivative};
 use crate::function::FunctionKind;
 use crate::recursive::NewtonEulerForm;
 
 impl Forms<'_> {
+    /// The derivatives `kind` of each of `forms`: ∂τ/∂q̇ by forward mode, or as 2C from each
+    /// source of C in `coriolis`.
+    pub(super) fn derivative_forms(
+        &self,
+        kind: FunctionKind,
+        forms: Vec<Form>,
+        coriolis: &[Coriolis],
+    ) -> Vec<Form> {
+        forms
+            .into_iter()
+            .flat_map(|form| {
+                let forward = Form {
+                    kind,
+                    velocity_derivative: VelocityDerivative::Forward,
+                    ..form
+                };
+                let from_c = coriolis.iter().map(move |&coriolis| Form {
+                    kind,
+                    coriolis,
+                    velocity_derivative: VelocityDerivative::Coriolis,
+                    ..form
+                });
+                std::iter::once(forward).chain(from_c)
+            })
+            .collect()
+    }
+
     /// Every candidate form of `kind`, the closed ones first.
     pub fn candidates(&self, kind: FunctionKind) -> Vec<Form> {
         let c = self.closed;
@@ -42,6 +69,7 @@ impl Forms<'_> {
             momenta: Momenta::Recursive,
             newton_euler: false,
             newton_euler_form: NewtonEulerForm::Spatial,
+            velocity_derivative: VelocityDerivative::Forward,
             kind,
         };
         let mut out = Vec::new();
@@ -51,16 +79,16 @@ impl Forms<'_> {
                 out.push(base)
             }
             // Differentiated on the DAG of each form of what they differentiate.
-            FunctionKind::InverseDynamicsDerivatives => out.extend(
-                self.candidates(FunctionKind::InverseDynamics)
-                    .into_iter()
-                    .map(|form| Form { kind, ..form }),
-            ),
-            FunctionKind::ForwardDynamicsDerivatives => out.extend(
-                self.candidates(FunctionKind::ForwardDynamics)
-                    .into_iter()
-                    .map(|form| Form { kind, ..form }),
-            ),
+            FunctionKind::InverseDynamicsDerivatives => out.extend(self.derivative_forms(
+                kind,
+                self.candidates(FunctionKind::InverseDynamics),
+                &coriolis,
+            )),
+            FunctionKind::ForwardDynamicsDerivatives => out.extend(self.derivative_forms(
+                kind,
+                self.candidates(FunctionKind::ForwardDynamics),
+                &coriolis,
+            )),
             FunctionKind::MassMatrix | FunctionKind::MassMatrixInverse => {
                 out.extend(mass.iter().map(|&mass| Form { mass, ..base }))
             }

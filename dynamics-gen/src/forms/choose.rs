@@ -40,7 +40,7 @@ impl Forms<'_> {
 
     /// The forms `cheapest` tries for `kind`: every candidate, except for q̈ (every source of M
     /// with the cheapest forms of n) and the derivatives (the cheapest forms of what they
-    /// differentiate).
+    /// differentiate, each with ∂τ/∂q̇ by forward mode and as 2C).
     fn shortlist(&self, kind: FunctionKind) -> Vec<Form> {
         let best = |of: FunctionKind| -> Vec<Form> {
             let ranked = self.ranked(self.shortlist(of));
@@ -50,6 +50,11 @@ impl Forms<'_> {
                 .map(|(_, _, form)| Form { kind, ..form })
                 .collect()
         };
+        let coriolis: Vec<_> = self
+            .candidates(FunctionKind::CoriolisMatrix)
+            .into_iter()
+            .map(|form| form.coriolis)
+            .collect();
         match kind {
             FunctionKind::ForwardDynamics => {
                 let masses: Vec<Form> = self.candidates(FunctionKind::MassMatrix);
@@ -63,8 +68,12 @@ impl Forms<'_> {
                     })
                     .collect()
             }
-            FunctionKind::InverseDynamicsDerivatives => best(FunctionKind::InverseDynamics),
-            FunctionKind::ForwardDynamicsDerivatives => best(FunctionKind::ForwardDynamics),
+            FunctionKind::InverseDynamicsDerivatives => {
+                self.derivative_forms(kind, best(FunctionKind::InverseDynamics), &coriolis)
+            }
+            FunctionKind::ForwardDynamicsDerivatives => {
+                self.derivative_forms(kind, best(FunctionKind::ForwardDynamics), &coriolis)
+            }
             _ => self.candidates(kind),
         }
     }

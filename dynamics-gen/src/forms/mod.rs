@@ -74,6 +74,16 @@ pub enum Momenta {
     Composite,
 }
 
+/// Where the derivatives take ∂τ/∂q̇ from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VelocityDerivative {
+    /// Forward mode on τ's program, one pass per q̇ⱼ.
+    Forward,
+    /// 2 C(q, q̇): C q̇ = Σ_jk Γ_ijk q̇_j q̇_k with the Christoffel symbols Γ symmetric in j, k,
+    /// so ∂(C q̇)/∂q̇ = 2C; M q̈ and g do not depend on q̇.
+    Coriolis,
+}
+
 /// The sources of one candidate: each field is used by the functions that need it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Form {
@@ -88,6 +98,8 @@ pub struct Form {
     newton_euler: bool,
     /// How Newton–Euler carries the motions and writes the inertial forces.
     newton_euler_form: NewtonEulerForm,
+    /// Where the derivatives take ∂τ/∂q̇ from (the source of C in `coriolis`).
+    velocity_derivative: VelocityDerivative,
     kind: FunctionKind,
 }
 
@@ -174,7 +186,16 @@ impl fmt::Display for Form {
                     },
                     ..*self
                 };
-                write!(f, "differentiated forward on the DAG of: {of}")
+                let c = source(self.coriolis == Coriolis::Closed);
+                match self.velocity_derivative {
+                    VelocityDerivative::Forward => {
+                        write!(f, "differentiated forward on the DAG of: {of}")
+                    }
+                    VelocityDerivative::Coriolis => write!(
+                        f,
+                        "∂/∂q differentiated forward, ∂τ/∂q̇ = 2C (C {c}), on the DAG of: {of}"
+                    ),
+                }
             }
             FunctionKind::Armature => f.write_str("the joints' armature"),
             FunctionKind::MassMatrix => f.write_str(mass(self.mass)),

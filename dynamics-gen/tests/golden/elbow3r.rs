@@ -14,8 +14,8 @@
 //   mcgt                            16 adds    32 muls  0 divs  2 sin_cos  M closed, C closed, g closed, T ½q̇ᵀMq̇ (M closed)
 //   mass_matrix_inverse              8 adds    11 muls  3 divs  2 sin_cos  M = LDLᵀ inverted (M closed)
 //   forward_dynamics                26 adds    38 muls  3 divs  2 sin_cos  M = LDLᵀ solved for τ − τ_F − n (M closed, n Cq̇ + g (C closed, g closed))
-//   inverse_dynamics_derivatives    47 adds    65 muls  0 divs  2 sin_cos  differentiated forward on the DAG of: Mq̈ + Cq̇ + g (M closed, C closed, g closed)
-//   forward_dynamics_derivatives    75 adds   111 muls  3 divs  2 sin_cos  differentiated forward on the DAG of: M = LDLᵀ solved for τ − τ_F − n (M closed, n Cq̇ + g (C closed, g closed))
+//   inverse_dynamics_derivatives    39 adds    71 muls  0 divs  2 sin_cos  ∂/∂q differentiated forward, ∂τ/∂q̇ = 2C (C closed), on the DAG of: Mq̈ + Cq̇ + g (M closed, C closed, g closed)
+//   forward_dynamics_derivatives    67 adds   117 muls  3 divs  2 sin_cos  ∂/∂q differentiated forward, ∂τ/∂q̇ = 2C (C closed), on the DAG of: M = LDLᵀ solved for τ − τ_F − n (M closed, n Cq̇ + g (C closed, g closed))
 //   friction                         0 adds     0 muls  0 divs  0 sin_cos  the joints' friction
 //   friction_slope                   0 adds     0 muls  0 divs  0 sin_cos  the slope of the joints' friction
 //   armature                         0 adds     0 muls  0 divs  0 sin_cos  the joints' armature
@@ -457,85 +457,79 @@ for Elbow3R {
         let t4 = K::mul_add(c2, 0.5, t3);
         let t5 = s23 * t4;
         let t6 = K::mul_add(s2, t2, t5);
-        let t7 = qd2 * t6;
-        let t8 = t5 * qd3;
-        let t9 = t6 * qd1;
-        let t10 = t5 * qd1;
-        let t11 = s3 * 0.5;
-        let t12 = qd3 * t11;
-        let t13 = qd2 + qd3;
-        let t14 = c3 * 0.5;
-        let t15 = qd2 * t11;
-        let t16 = s2 * 2.058333333333333;
-        let t17 = 0.5 * s23;
-        let t18 = s23 * 0.25416666666666665;
-        let t19 = c23 * t4;
-        let t20 = K::mul_add(-s23, K::mul_add(s2, 0.5, t18), t19);
-        let t21 = K::mul_add(-s2, t16 + t17, c2 * t2) + t20;
+        let t7 = s3 * 0.5;
+        let t8 = qd2 + qd3;
+        let t9 = c3 * 0.5;
+        let t10 = s2 * 2.058333333333333;
+        let t11 = 0.5 * s23;
+        let t12 = s23 * 0.25416666666666665;
+        let t13 = c23 * t4;
+        let t14 = K::mul_add(-s23, K::mul_add(s2, 0.5, t12), t13);
+        let t15 = K::mul_add(-s2, t10 + t11, c2 * t2) + t14;
+        let t16 = qd1 * t15;
+        let t17 = qd1 * t14;
+        let t18 = K::mul_add(c23, t12, s23 * t3);
+        let t19 = s23 * 9.81;
+        let t20 = K::mul_add(-s23, t12, t13);
+        let t21 = K::mul_add(s2, t11, -t20);
         let t22 = qd1 * t21;
         let t23 = qd1 * t20;
-        let t24 = K::mul_add(c23, t18, s23 * t3);
-        let t25 = s23 * 9.81;
-        let t26 = K::mul_add(-s23, t18, t19);
-        let t27 = K::mul_add(s2, t17, -t26);
-        let t28 = qd1 * t27;
-        let t29 = qd1 * t26;
-        let t30 = t9 + t9;
-        let t31 = t10 + t10;
+        let t24 = t6 * qd1 * 2.0;
+        let t25 = t5 * qd1 * 2.0;
         ::dynamics::model::InverseDynamicsDerivatives {
             dtau_dq: [
                 [
                     0.0,
                     -K::mul_add(
                         qdd1,
-                        K::mul_add(c2, s23 + t16, s2 * (t1 + c23)) + t24,
+                        K::mul_add(c2, s23 + t10, s2 * (t1 + c23)) + t18,
                         K::mul_add(
                             qd3,
-                            t23,
-                            K::mul_add(qd2, t22, qd1 * K::mul_add(qd3, t20, qd2 * t21)),
+                            t17,
+                            K::mul_add(qd2, t16, qd1 * K::mul_add(qd3, t14, qd2 * t15)),
                         ),
                     ),
                     K::mul_add(
                         -qdd1,
-                        K::mul_add(c2, s23, t24),
+                        K::mul_add(c2, s23, t18),
                         K::mul_add(
                             -qd3,
-                            t29,
-                            K::mul_add(qd2, t28, qd1 * K::mul_add(-qd3, t26, qd2 * t27)),
+                            t23,
+                            K::mul_add(qd2, t22, qd1 * K::mul_add(-qd3, t20, qd2 * t21)),
                         ),
                     ),
                 ],
                 [
                     0.0,
-                    -K::mul_add(-qd1, t22, K::mul_add(s2, 49.05, t25)),
+                    -K::mul_add(-qd1, t16, K::mul_add(s2, 49.05, t19)),
                     -K::mul_add(
                         qdd3,
-                        t11,
+                        t7,
                         K::mul_add(
                             s3,
                             qdd2,
                             K::mul_add(
                                 qd3,
-                                t13 * t14,
-                                K::mul_add(qd2, qd3 * t14, K::mul_add(qd1, t28, t25)),
+                                t8 * t9,
+                                K::mul_add(qd2, qd3 * t9, K::mul_add(qd1, t22, t19)),
                             ),
                         ),
                     ),
                 ],
                 [
                     0.0,
-                    -K::mul_add(-qd1, t23, t25),
+                    -K::mul_add(-qd1, t17, t19),
                     -K::mul_add(
                         qdd2,
-                        t11,
-                        K::mul_add(-qd2, qd2 * t14, K::mul_add(-qd1, t29, t25)),
+                        t7,
+                        K::mul_add(-qd2, qd2 * t9, K::mul_add(-qd1, t23, t19)),
                     ),
                 ],
             ],
             dtau_dqd: [
-                [-(t8 + (t7 + (t7 + t8))), -t30, -t31],
-                [t30, -(t12 + t12), -(t15 + K::mul_add(t11, t13, t12))],
-                [t31, t15 + t15, 0.0],
+                [-(K::mul_add(t5, qd3, qd2 * t6) * 2.0), -t24, -t25],
+                [t24, -(qd3 * t7 * 2.0), -(t7 * t8 * 2.0)],
+                [t25, qd2 * t7 * 2.0, 0.0],
             ],
         }
     }
@@ -563,129 +557,127 @@ for Elbow3R {
         let t4 = K::mul_add(c2, 0.5, t3);
         let t5 = s23 * t4;
         let t6 = K::mul_add(s2, t2, t5);
-        let t7 = qd2 * t6;
-        let t8 = t5 * qd3;
-        let t9 = t7 + t8;
-        let t10 = t6 * qd1;
-        let t11 = t5 * qd1;
-        let t12 = c23 * 9.81;
-        let t13 = s3 * 0.5;
-        let t14 = qd3 * t13;
-        let t15 = qd2 + qd3;
-        let t16 = t13 * t15;
-        let t17 = qd2 * t13;
-        let t18 = K::mul_add(
+        let t7 = K::mul_add(t5, qd3, qd2 * t6);
+        let t8 = t6 * qd1;
+        let t9 = t5 * qd1;
+        let t10 = c23 * 9.81;
+        let t11 = s3 * 0.5;
+        let t12 = qd3 * t11;
+        let t13 = qd2 + qd3;
+        let t14 = t11 * t13;
+        let t15 = qd2 * t11;
+        let t16 = K::mul_add(
             -qd3,
-            t16,
-            K::mul_add(-qd2, t14, K::mul_add(qd1, t10, K::mul_add(c2, 49.05, t12))),
+            t14,
+            K::mul_add(-qd2, t12, K::mul_add(qd1, t8, K::mul_add(c2, 49.05, t10))),
         ) - tau2;
-        let t19 = t1 + c23;
-        let t20 = c3 * 0.5;
-        let t21 = t20 + 0.2791666666666667;
-        let t22 = 1.0 / K::mul_add(c2, t19, K::mul_add(c23, t3, 0.375));
-        let t23 = 1.0 / (c3 + 2.3875);
-        let t24 = t21 * t23;
-        let t25 = 1.0 / K::mul_add(-t21, t24, 0.2791666666666667);
-        let t26 = t25
+        let t17 = t1 + c23;
+        let t18 = c3 * 0.5;
+        let t19 = t18 + 0.2791666666666667;
+        let t20 = 1.0 / K::mul_add(c2, t17, K::mul_add(c23, t3, 0.375));
+        let t21 = 1.0 / (c3 + 2.3875);
+        let t22 = t19 * t21;
+        let t23 = 1.0 / K::mul_add(-t19, t22, 0.2791666666666667);
+        let t24 = t23
             * K::mul_add(
-                -t18,
-                t24,
-                K::mul_add(qd2, t17, K::mul_add(qd1, t11, t12)) - tau3,
+                -t16,
+                t22,
+                K::mul_add(qd2, t15, K::mul_add(qd1, t9, t10)) - tau3,
             );
-        let t27 = K::mul_add(-t24, t26, t18 * t23);
-        let t28 = (K::mul_add(qd3, t11, K::mul_add(qd2, t10, t9 * qd1)) + tau1) * t22;
-        let t29 = s2 * 2.058333333333333;
-        let t30 = 0.5 * s23;
-        let t31 = s23 * 0.25416666666666665;
-        let t32 = c23 * t4;
-        let t33 = K::mul_add(-s23, K::mul_add(s2, 0.5, t31), t32);
-        let t34 = K::mul_add(-s2, t29 + t30, c2 * t2) + t33;
-        let t35 = qd1 * t34;
-        let t36 = qd1 * t33;
-        let t37 = s23 * 9.81;
-        let t38 = K::mul_add(-qd1, t35, K::mul_add(s2, 49.05, t37));
-        let t39 = K::mul_add(c23, t31, s23 * t3);
-        let t40 = K::mul_add(-s23, t31, t32);
-        let t41 = K::mul_add(s2, t30, -t40);
-        let t42 = qd1 * t41;
-        let t43 = qd1 * t40;
-        let t44 = t10 + t10;
-        let t45 = t11 + t11;
-        let t46 = t14 + t14;
-        let t47 = t17 + (t14 + t16);
-        let t48 = K::mul_add(
-            -t13,
-            t26,
+        let t25 = K::mul_add(-t22, t24, t16 * t21);
+        let t26 = (K::mul_add(qd3, t9, K::mul_add(qd2, t8, t7 * qd1)) + tau1) * t20;
+        let t27 = s2 * 2.058333333333333;
+        let t28 = 0.5 * s23;
+        let t29 = s23 * 0.25416666666666665;
+        let t30 = c23 * t4;
+        let t31 = K::mul_add(-s23, K::mul_add(s2, 0.5, t29), t30);
+        let t32 = K::mul_add(-s2, t27 + t28, c2 * t2) + t31;
+        let t33 = qd1 * t32;
+        let t34 = qd1 * t31;
+        let t35 = s23 * 9.81;
+        let t36 = K::mul_add(-qd1, t33, K::mul_add(s2, 49.05, t35));
+        let t37 = K::mul_add(c23, t29, s23 * t3);
+        let t38 = K::mul_add(-s23, t29, t30);
+        let t39 = K::mul_add(s2, t28, -t38);
+        let t40 = qd1 * t39;
+        let t41 = qd1 * t38;
+        let t42 = t8 * 2.0;
+        let t43 = t9 * 2.0;
+        let t44 = t12 * 2.0;
+        let t45 = t14 * 2.0;
+        let t46 = K::mul_add(
+            -t11,
+            t24,
             K::mul_add(
                 -s3,
-                t27,
+                t25,
                 K::mul_add(
                     qd3,
-                    t15 * t20,
-                    K::mul_add(qd2, qd3 * t20, K::mul_add(qd1, t42, t37)),
+                    t13 * t18,
+                    K::mul_add(qd2, qd3 * t18, K::mul_add(qd1, t40, t35)),
                 ),
             ),
         );
-        let t49 = t25 * K::mul_add(-t24, t38, K::mul_add(-qd1, t36, t37));
-        let t50 = t25
+        let t47 = t23 * K::mul_add(-t22, t36, K::mul_add(-qd1, t34, t35));
+        let t48 = t23
             * K::mul_add(
-                -t24,
-                t48,
+                -t22,
+                t46,
                 K::mul_add(
-                    -t13,
-                    t27,
-                    K::mul_add(-qd2, qd2 * t20, K::mul_add(-qd1, t43, t37)),
+                    -t11,
+                    t25,
+                    K::mul_add(-qd2, qd2 * t18, K::mul_add(-qd1, t41, t35)),
                 ),
             );
-        let t51 = t25 * K::mul_add(-t24, t44, t45);
-        let t52 = t25 * K::mul_add(t24, t46, t17 + t17);
-        let t53 = t25 * (t24 * t47);
-        let t54 = t24 * t25;
+        let t49 = t23 * K::mul_add(-t22, t42, t43);
+        let t50 = t23 * K::mul_add(t22, t44, t15 * 2.0);
+        let t51 = t23 * (t22 * t45);
+        let t52 = t22 * t23;
         ::dynamics::model::ForwardDynamicsDerivatives {
             dqdd_dq: [
                 [
                     -0.0,
-                    t22
+                    t20
                         * K::mul_add(
-                            t28,
-                            K::mul_add(c2, s23 + t29, s2 * t19) + t39,
+                            t26,
+                            K::mul_add(c2, s23 + t27, s2 * t17) + t37,
                             K::mul_add(
                                 qd3,
-                                t36,
-                                K::mul_add(qd2, t35, qd1 * K::mul_add(qd3, t33, qd2 * t34)),
+                                t34,
+                                K::mul_add(qd2, t33, qd1 * K::mul_add(qd3, t31, qd2 * t32)),
                             ),
                         ),
-                    -(t22
+                    -(t20
                         * K::mul_add(
-                            -t28,
-                            K::mul_add(c2, s23, t39),
+                            -t26,
+                            K::mul_add(c2, s23, t37),
                             K::mul_add(
                                 -qd3,
-                                t43,
-                                K::mul_add(qd2, t42, qd1 * K::mul_add(-qd3, t40, qd2 * t41)),
+                                t41,
+                                K::mul_add(qd2, t40, qd1 * K::mul_add(-qd3, t38, qd2 * t39)),
                             ),
                         )),
                 ],
                 [
                     -0.0,
-                    K::mul_add(-t24, t49, t23 * t38),
-                    K::mul_add(-t24, t50, t23 * t48),
+                    K::mul_add(-t22, t47, t21 * t36),
+                    K::mul_add(-t22, t48, t21 * t46),
                 ],
-                [-0.0, t49, t50],
+                [-0.0, t47, t48],
             ],
             dqdd_dqd: [
-                [t22 * (t8 + (t7 + t9)), t22 * t44, t22 * t45],
+                [t20 * (t7 * 2.0), t20 * t42, t20 * t43],
                 [
-                    -K::mul_add(-t24, t51, t23 * t44),
-                    K::mul_add(t24, t52, t23 * t46),
-                    K::mul_add(t24, t53, t23 * t47),
+                    -K::mul_add(-t22, t49, t21 * t42),
+                    K::mul_add(t22, t50, t21 * t44),
+                    K::mul_add(t22, t51, t21 * t45),
                 ],
-                [-t51, -t52, -t53],
+                [-t49, -t50, -t51],
             ],
             minv: [
-                [t22, 0.0, 0.0],
-                [0.0, K::mul_add(t24, t54, t23), -t54],
-                [0.0, -t54, t25],
+                [t20, 0.0, 0.0],
+                [0.0, K::mul_add(t22, t52, t21), -t52],
+                [0.0, -t52, t23],
             ],
         }
     }
@@ -796,7 +788,7 @@ impl ::dynamics::DynamicsModel<3> for Elbow3R {
             3,
         >(self, (q, qd, tau))
     }
-    /// 47 adds, 65 muls, 2 sin_cos; differentiated forward on the DAG of: Mq̈ + Cq̇ + g (M closed, C closed, g closed); 33 multiply–adds.
+    /// 39 adds, 71 muls, 2 sin_cos; ∂/∂q differentiated forward, ∂τ/∂q̇ = 2C (C closed), on the DAG of: Mq̈ + Cq̇ + g (M closed, C closed, g closed); 33 multiply–adds.
     #[inline]
     fn inverse_dynamics_derivatives(
         &self,
@@ -810,7 +802,7 @@ impl ::dynamics::DynamicsModel<3> for Elbow3R {
             3,
         >(self, (q, qd, qdd))
     }
-    /// 75 adds, 111 muls, 3 divs, 2 sin_cos; differentiated forward on the DAG of: M = LDLᵀ solved for τ − τ_F − n (M closed, n Cq̇ + g (C closed, g closed)); 55 multiply–adds.
+    /// 67 adds, 117 muls, 3 divs, 2 sin_cos; ∂/∂q differentiated forward, ∂τ/∂q̇ = 2C (C closed), on the DAG of: M = LDLᵀ solved for τ − τ_F − n (M closed, n Cq̇ + g (C closed, g closed)); 56 multiply–adds.
     #[inline]
     fn forward_dynamics_derivatives(
         &self,
