@@ -74,7 +74,7 @@ fn tangent(
             match (of(a), of(b)) {
                 (None, None) => None,
                 (Some(ta), None) => Some(ta),
-                (None, Some(tb)) => Some(if subtract { negate(tb) } else { tb }),
+                (None, Some(tb)) => Some(if subtract { tb.negated() } else { tb }),
                 (Some(ta), Some(tb)) => Some(if subtract {
                     dag.sub(ta, tb)
                 } else {
@@ -99,7 +99,7 @@ fn tangent(
                     match (ta, quotient_rate) {
                         (Some(ta), Some(q)) => dag.sub(ta, q),
                         (Some(ta), None) => ta,
-                        (None, Some(q)) => negate(q),
+                        (None, Some(q)) => q.negated(),
                         (None, None) => unreachable!("one of the two is some"),
                     }
                 }
@@ -111,10 +111,6 @@ fn tangent(
             dag.mul(slope, ta)
         }),
     }
-}
-
-fn negate(v: Value) -> Value {
-    Value { neg: !v.neg, ..v }
 }
 
 #[cfg(test)]

@@ -21,6 +21,16 @@ pub struct Value {
     pub neg: bool,
 }
 
+impl Value {
+    /// −value: the same node, the sign flipped.
+    pub fn negated(self) -> Value {
+        Value {
+            neg: !self.neg,
+            ..self
+        }
+    }
+}
+
 /// A run-time input of a generated function.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Input {

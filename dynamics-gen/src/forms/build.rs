@@ -312,15 +312,12 @@ impl<'f, 'a> Builder<'f, 'a> {
         }
     }
 
-    /// ∂q̈/∂q, ∂q̈/∂q̇ and M⁻¹: q̈ solved from M = L D Lᵀ; τ(q, q̇, q̈) of the same form
-    /// differentiated with q̈ an input, and the q̈ found put in its place (∂τ/∂q, ∂τ/∂q̇ at
-    /// q̈); friction's slope added, and the columns solved with the same factorization:
-    /// ∂q̈/∂x = −M⁻¹ ∂τ/∂x.
-    fn forward_dynamics_derivatives(&mut self, form: Form) -> Outputs {
-        let n = self.forms.n;
+    /// q̈ solving M q̈ = τ − τ_F − n in `form`'s sources, with the factorization it took
+    /// (L, 1/d).
+    fn forward_dynamics(&mut self, form: Form) -> (Vec<Vec<Value>>, Vec<Value>, Vec<Value>) {
         let nle = self.nle(form);
         let friction = self.friction();
-        let rhs = (0..n)
+        let rhs = (0..self.forms.n)
             .map(|i| {
                 let tau = self.tau(i);
                 let rhs = self.dag().sub(tau, friction[i]);
@@ -329,6 +326,16 @@ impl<'f, 'a> Builder<'f, 'a> {
             .collect();
         let (l, inverse_d) = self.ldl(form.mass);
         let qdd = self.ldl_solve(&l, &inverse_d, rhs);
+        (l, inverse_d, qdd)
+    }
+
+    /// ∂q̈/∂q, ∂q̈/∂q̇ and M⁻¹: q̈ solved from M = L D Lᵀ; τ(q, q̇, q̈) of the same form
+    /// differentiated with q̈ an input, and the q̈ found put in its place (∂τ/∂q, ∂τ/∂q̇ at
+    /// q̈); friction's slope added, and the columns solved with the same factorization:
+    /// ∂q̈/∂x = −M⁻¹ ∂τ/∂x.
+    fn forward_dynamics_derivatives(&mut self, form: Form) -> Outputs {
+        let n = self.forms.n;
+        let (l, inverse_d, qdd) = self.forward_dynamics(form);
         let tau = self.inverse_dynamics(form);
         let dtau_dq = self.jacobian(&tau, Input::Q);
         // ∂τ/∂q̇ does not depend on q̈ (τ is M(q) q̈ plus terms in q and q̇), in either way.
@@ -353,7 +360,7 @@ impl<'f, 'a> Builder<'f, 'a> {
                 })
                 .collect();
             (0..n)
-                .map(|i| (0..n).map(|j| negate(columns[j][i])).collect())
+                .map(|i| (0..n).map(|j| columns[j][i].negated()).collect())
                 .collect()
         };
         let dqdd_dq = solved(self, &dtau_dq);
@@ -483,19 +490,7 @@ impl<'f, 'a> Builder<'f, 'a> {
                 let (l, inverse_d) = self.ldl(form.mass);
                 Outputs::Matrix(self.ldl_inverse(&l, &inverse_d))
             }
-            FunctionKind::ForwardDynamics => {
-                let nle = self.nle(form);
-                let friction = self.friction();
-                let rhs = (0..n)
-                    .map(|i| {
-                        let tau = self.tau(i);
-                        let rhs = self.dag().sub(tau, friction[i]);
-                        self.dag().sub(rhs, nle[i])
-                    })
-                    .collect();
-                let (l, inverse_d) = self.ldl(form.mass);
-                Outputs::Vector(self.ldl_solve(&l, &inverse_d, rhs))
-            }
+            FunctionKind::ForwardDynamics => Outputs::Vector(self.forward_dynamics(form).2),
             FunctionKind::CoriolisMatrix => {
                 let c = self.coriolis(form.coriolis);
                 Outputs::Matrix(self.all_entries(&c))
@@ -582,8 +577,4 @@ impl<'f, 'a> Builder<'f, 'a> {
             lanes,
         }
     }
-}
-
-fn negate(v: Value) -> Value {
-    Value { neg: !v.neg, ..v }
 }
